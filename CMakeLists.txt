@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.20)
+project(sweep VERSION 0.1.0 LANGUAGES CXX)
+
+option(SWEEP_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(SWEEP_WERROR "Treat warnings as errors" OFF)
+set(SWEEP_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(sweep_warnings INTERFACE)
+target_compile_options(sweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SWEEP_WERROR)
+  target_compile_options(sweep_warnings INTERFACE -Werror)
+endif()
+
+if(SWEEP_SANITIZE)
+  add_compile_options(-fsanitize=${SWEEP_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${SWEEP_SANITIZE})
+endif()
+
+add_subdirectory(engine)
+
+# Each model is a library under models/<name>/ that only sees the model interface (sweep_model_api).
+set(SWEEP_MODELS train dymol obstacle)
+set(SWEEP_PRESENT_MODELS "")
+foreach(model IN LISTS SWEEP_MODELS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)
+    add_subdirectory(models/${model})
+    list(APPEND SWEEP_PRESENT_MODELS ${model})
+  endif()
+endforeach()
+add_subdirectory(models)
+add_subdirectory(engine/app)
+
+if(SWEEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# the sweep executable (filled in by the foundation work)

@@ -1,0 +1,192 @@
+// The one narrow interface between the engine and a physics model.
+//
+// A model declares what it reads (parameters), what it writes (scalar outputs and optional series)
+// and offers a const, re-entrant run(). The engine validates studies against the declarations,
+// expands runs, calls run() from many threads at once and stores what comes back; it knows nothing
+// else about the model. The model turns its JSON input into typed structs in one place (see
+// sweep/input.hpp) so the physics never sees JSON.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace sweep {
+
+using json = nlohmann::json;
+
+enum class ValueType { number, integer, boolean, string, object, array, any };
+
+// One input parameter. `path` is dotted, with "[]" for "any element of an array":
+//   "obstacle.height_in", "cars[].weight_kips", "vehicle.supports[].x_in".
+// A declaration of type object/array/any whose children are not declared accepts any content
+// below it (the model's own check() then validates it).
+struct ParameterDecl {
+    std::string path;
+    ValueType type = ValueType::number;
+    std::string unit;              // "in", "deg", "mph", "kips", "lb/in", "1" (dimensionless), "" (non-numeric)
+    json default_value;            // null: required, or no single default (e.g. a whole vehicle)
+    std::optional<double> minimum; // inclusive bounds for numbers and integers
+    std::optional<double> maximum;
+    std::string description;
+    std::vector<std::string> choices;  // allowed values for strings (empty: any)
+};
+
+// One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per
+// index (1-based, as in the reports), e.g. "coupler_{i}_peak_buff_force_kips" for every coupler:
+// the number of couplers may differ from run to run; runs without index i store NaN there.
+struct OutputDecl {
+    std::string name;
+    std::string unit;
+    std::string description;
+    bool indexed = false;
+    // Non-empty: when the study is a pure grid of numeric axes, the engine also writes this output
+    // as an N-D dataset /tables/<model>/<grid_name> with the axes as dimension scales.
+    std::string grid_name;
+};
+
+// One optional history, stored ragged per run (opt-in with "outputs": {"series": true}).
+struct SeriesDecl {
+    std::string name;
+    std::string unit;
+    std::string description;
+};
+
+// Why a run did not produce a clean result. Numerical outcomes are values, not exceptions.
+enum class Outcome : std::uint8_t {
+    ok = 0,
+    not_converged,   // iteration cap hit (DYMOL 31 passes, EQSOL residual check, ...)
+    step_underflow,  // RKGS IHLF > 10 and friends
+    diverged,        // NaN/Inf or a state past physical limits
+    invalid_input,   // combination of parameters the model rejects at run time
+    timeout,         // RunContext deadline passed
+    error,           // anything else (an exception escaped the model)
+};
+
+std::string_view to_string(Outcome outcome);
+
+struct ScalarValue {
+    std::uint32_t output = 0;  // index into Model::outputs()
+    std::int32_t index = -1;   // for indexed outputs (1-based); -1 otherwise
+    double value = 0.0;
+};
+
+struct SeriesValue {
+    std::uint32_t series = 0;  // index into Model::series()
+    std::vector<double> values;
+};
+
+struct RunResult {
+    Outcome outcome = Outcome::ok;
+    std::string message;  // required when outcome != ok: what failed, where, with numbers
+    std::vector<ScalarValue> scalars;
+    std::vector<SeriesValue> series;
+
+    void set(std::uint32_t output, double value) { scalars.push_back({output, -1, value}); }
+    void set(std::uint32_t output, std::int32_t index, double value) {
+        scalars.push_back({output, index, value});
+    }
+    void fail(Outcome why, std::string what) {
+        outcome = why;
+        message = std::move(what);
+    }
+    bool ok() const noexcept { return outcome == Outcome::ok; }
+};
+
+// What the engine tells a run. Models poll expired() in their outer loop (per time step or per
+// position) and return Outcome::timeout when it says so.
+struct RunContext {
+    bool want_series = false;
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    bool expired() const { return std::chrono::steady_clock::now() > deadline; }
+};
+
+// `sweep import NAME FILE`: reads a legacy input file into a study JSON (or a vehicle definition).
+// Throws FileInputError naming the file and "line N" on bad input.
+struct Importer {
+    std::string name;     // e.g. "train-deck"
+    std::string summary;  // one line for --help
+    std::function<json(const std::filesystem::path& file)> read;
+};
+
+// A finished results file, as a model-specific command sees it (numeric columns only).
+struct ResultsTable {
+    json study;                                 // the study as given, $refs inlined
+    std::string model;
+    std::vector<std::int64_t> run_id;
+    std::vector<int> status;                    // 0 ok, 1 failed, 2 not run
+    std::vector<std::string> failure_message;   // per row ("" when ok)
+    std::vector<std::string> columns;           // numeric /runs columns
+    std::vector<std::string> units;
+    std::vector<std::vector<double>> data;      // data[c][row]
+
+    const std::vector<double>* column(std::string_view name) const {
+        for (std::size_t c = 0; c < columns.size(); ++c) if (columns[c] == name) return &data[c];
+        return nullptr;
+    }
+};
+
+struct CommandServices {
+    std::function<ResultsTable(const std::filesystem::path& results_file)> load_results;
+};
+
+// A model-specific subcommand, e.g. `sweep nrmm-table OUT.h5 -o FILE`. `args` are the words after
+// the command name; return the process exit code (0 ok, 2 bad input). Throw InputError /
+// FileInputError for bad input: the CLI prints it as "sweep: FILE: pointer: message".
+struct Command {
+    std::string name;
+    std::string summary;
+    std::string usage;  // e.g. "OUT.h5 [-o FILE]"
+    std::function<int(const std::vector<std::string>& args, const CommandServices& services)> run;
+};
+
+class Model {
+public:
+    virtual ~Model() = default;
+
+    virtual std::string_view name() const = 0;
+    virtual std::string_view version() const = 0;
+    virtual std::string_view description() const = 0;  // one line: the report it ports
+
+    virtual const std::vector<ParameterDecl>& parameters() const = 0;
+    virtual const std::vector<OutputDecl>& outputs() const = 0;
+    virtual const std::vector<SeriesDecl>& series() const { static const std::vector<SeriesDecl> none; return none; }
+    virtual std::vector<Importer> importers() const { return {}; }
+    virtual std::vector<Command> commands() const { return {}; }
+
+    // Full validation of one complete model input (cross-field rules included). Throws InputError
+    // with a pointer relative to `input` (e.g. "/cars/2/weight_kips") and a message naming the
+    // expected type or range. Must not run the physics.
+    virtual void check(const json& input) const = 0;
+
+    // Run once. Pure: no global state, safe to call concurrently from many threads. Bad input found
+    // here may throw InputError (recorded as a failed run); numerical trouble is reported through
+    // RunResult::outcome.
+    virtual RunResult run(const json& input, const RunContext& context) const = 0;
+
+    // Default for the per-run time budget, in seconds (overridable per study).
+    virtual double default_time_budget_s() const { return 600.0; }
+};
+
+inline std::string_view to_string(Outcome outcome) {
+    switch (outcome) {
+    case Outcome::ok: return "ok";
+    case Outcome::not_converged: return "not_converged";
+    case Outcome::step_underflow: return "step_underflow";
+    case Outcome::diverged: return "diverged";
+    case Outcome::invalid_input: return "invalid_input";
+    case Outcome::timeout: return "timeout";
+    case Outcome::error: return "error";
+    }
+    return "error";
+}
+
+}  // namespace sweep

@@ -1,0 +1,239 @@
+#include "sweep/input.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sweep {
+namespace {
+
+std::string format_number(double v) {
+    std::ostringstream out;
+    out.precision(12);
+    out << v;
+    return out.str();
+}
+
+std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+    if (!std::isfinite(v)) return false;
+    if (min && (min_exclusive ? !(v > *min) : !(v >= *min))) return false;
+    if (max && (max_exclusive ? !(v < *max) : !(v <= *max))) return false;
+    return true;
+}
+
+std::string Range::describe() const {
+    if (min && max) {
+        return std::string("in ") + (min_exclusive ? "(" : "[") + format_number(*min) + ", " +
+               format_number(*max) + (max_exclusive ? ")" : "]");
+    }
+    if (min) return (min_exclusive ? "> " : ">= ") + format_number(*min);
+    if (max) return (max_exclusive ? "< " : "<= ") + format_number(*max);
+    return "finite";
+}
+
+std::string json_type_name(const nlohmann::json& value) {
+    switch (value.type()) {
+    case nlohmann::json::value_t::null: return "null";
+    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned: return "an integer";
+    case nlohmann::json::value_t::number_float: return "a number";
+    case nlohmann::json::value_t::string: return "a string";
+    case nlohmann::json::value_t::array: return "an array";
+    case nlohmann::json::value_t::object: return "an object";
+    default: return "an unsupported value";
+    }
+}
+
+std::string escape_pointer_token(std::string_view token) {
+    std::string out;
+    for (char c : token) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    std::optional<std::string> best;
+    std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    for (const auto& c : candidates) {
+        const std::size_t d = edit_distance(word, c);
+        if (d < best_distance) {
+            best_distance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+InputView::InputView(const nlohmann::json& value, std::string pointer)
+    : value_(&value), pointer_(std::move(pointer)) {}
+
+std::string InputView::pointer_to(std::string_view key) const {
+    return pointer_ + "/" + escape_pointer_token(key);
+}
+
+bool InputView::has(std::string_view key) const {
+    return value_->is_object() && value_->contains(key) && !(*value_)[std::string(key)].is_null();
+}
+
+void InputView::fail(std::string_view key, const std::string& message) const {
+    throw InputError(pointer_to(key), message);
+}
+
+void InputView::fail(const std::string& message) const { throw InputError(pointer_, message); }
+
+const nlohmann::json& InputView::field(std::string_view key, std::string_view expected) const {
+    if (!value_->is_object()) {
+        throw InputError(pointer_, "expected an object, got " + json_type_name(*value_));
+    }
+    auto it = value_->find(key);
+    if (it == value_->end() || it->is_null()) {
+        fail(key, "missing required field (expected " + std::string(expected) + ")");
+    }
+    return *it;
+}
+
+namespace {
+
+double checked_number(const nlohmann::json& v, const std::string& pointer, const Range& range) {
+    if (!v.is_number()) {
+        throw InputError(pointer, "expected a number " + range.describe() + ", got " + json_type_name(v));
+    }
+    const double x = v.get<double>();
+    if (!range.contains(x)) {
+        throw InputError(pointer, "value " + format_number(x) + " out of range (expected a number " +
+                                      range.describe() + ")");
+    }
+    return x;
+}
+
+long long checked_integer(const nlohmann::json& v, const std::string& pointer, const Range& range) {
+    const bool integral_float = v.is_number_float() && std::floor(v.get<double>()) == v.get<double>();
+    if (!v.is_number_integer() && !v.is_number_unsigned() && !integral_float) {
+        throw InputError(pointer, "expected an integer " + range.describe() + ", got " + json_type_name(v));
+    }
+    const double x = v.get<double>();
+    if (!range.contains(x)) {
+        throw InputError(pointer, "value " + format_number(x) + " out of range (expected an integer " +
+                                      range.describe() + ")");
+    }
+    return static_cast<long long>(x);
+}
+
+}  // namespace
+
+double InputView::number(std::string_view key, const Range& range) const {
+    return checked_number(field(key, "a number " + range.describe()), pointer_to(key), range);
+}
+
+long long InputView::integer(std::string_view key, const Range& range) const {
+    return checked_integer(field(key, "an integer " + range.describe()), pointer_to(key), range);
+}
+
+bool InputView::boolean(std::string_view key) const {
+    const auto& v = field(key, "a boolean");
+    if (!v.is_boolean()) fail(key, "expected a boolean, got " + json_type_name(v));
+    return v.get<bool>();
+}
+
+std::string InputView::string(std::string_view key) const {
+    const auto& v = field(key, "a string");
+    if (!v.is_string()) fail(key, "expected a string, got " + json_type_name(v));
+    return v.get<std::string>();
+}
+
+std::string InputView::choice(std::string_view key, const std::vector<std::string>& choices) const {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + quoted(c);
+    const auto& v = field(key, "one of " + list);
+    if (!v.is_string()) fail(key, "expected one of " + list + ", got " + json_type_name(v));
+    const auto s = v.get<std::string>();
+    if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
+        fail(key, "unknown value " + quoted(s) + " (expected one of " + list + ")");
+    }
+    return s;
+}
+
+double InputView::number_or(std::string_view key, double fallback, const Range& range) const {
+    return has(key) ? number(key, range) : fallback;
+}
+
+long long InputView::integer_or(std::string_view key, long long fallback, const Range& range) const {
+    return has(key) ? integer(key, range) : fallback;
+}
+
+bool InputView::boolean_or(std::string_view key, bool fallback) const {
+    return has(key) ? boolean(key) : fallback;
+}
+
+std::string InputView::string_or(std::string_view key, std::string fallback) const {
+    return has(key) ? string(key) : fallback;
+}
+
+InputView InputView::object(std::string_view key) const {
+    const auto& v = field(key, "an object");
+    if (!v.is_object()) fail(key, "expected an object, got " + json_type_name(v));
+    return InputView(v, pointer_to(key));
+}
+
+std::optional<InputView> InputView::optional_object(std::string_view key) const {
+    if (!has(key)) return std::nullopt;
+    return object(key);
+}
+
+std::vector<InputView> InputView::array(std::string_view key, std::size_t min_size) const {
+    const auto& v = field(key, "an array");
+    if (!v.is_array()) fail(key, "expected an array, got " + json_type_name(v));
+    if (v.size() < min_size) {
+        fail(key, "expected an array of at least " + std::to_string(min_size) + " elements, got " +
+                      std::to_string(v.size()));
+    }
+    std::vector<InputView> out;
+    out.reserve(v.size());
+    const std::string base = pointer_to(key);
+    for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(v[i], base + "/" + std::to_string(i));
+    return out;
+}
+
+std::vector<double> InputView::numbers(std::string_view key, const Range& range, std::size_t min_size) const {
+    std::vector<double> out;
+    for (const auto& element : array(key, min_size)) out.push_back(element.as_number(range));
+    return out;
+}
+
+double InputView::as_number(const Range& range) const { return checked_number(*value_, pointer_, range); }
+
+void InputView::only(const std::vector<std::string_view>& known) const {
+    if (!value_->is_object()) throw InputError(pointer_, "expected an object, got " + json_type_name(*value_));
+    for (const auto& [key, unused] : value_->items()) {
+        if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+        std::vector<std::string> candidates(known.begin(), known.end());
+        std::string message = "unknown field " + quoted(key);
+        if (auto guess = did_you_mean(key, candidates)) message += " (did you mean " + quoted(*guess) + "?)";
+        fail(key, message);
+    }
+}
+
+}  // namespace sweep

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(benchmark QUIET)
+
+# Python is Debian's interpreter: it has h5py, pandas and matplotlib.
+set(SWEEP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with h5py and pandas")
+
+foreach(dir unit cli e2e)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+foreach(model IN LISTS SWEEP_PRESENT_MODELS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)
+    add_subdirectory(models/${model})
+  endif()
+endforeach()
+if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
