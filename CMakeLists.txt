@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(sweep VERSION 0.1.0 LANGUAGES CXX)
+project(sweep VERSION 0.1.0 LANGUAGES C CXX)
 
 option(SWEEP_BUILD_TESTS "Build the tests and benchmarks" ON)
 option(SWEEP_WERROR "Treat warnings as errors" OFF)
