@@ -14,7 +14,7 @@ std::string format_number(double v) {
     return out.str();
 }
 
-std::string quoted(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -166,12 +166,12 @@ std::string InputView::string(std::string_view key) const {
 
 std::string InputView::choice(std::string_view key, const std::vector<std::string>& choices) const {
     std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + quoted(c);
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + quote(c);
     const auto& v = field(key, "one of " + list);
     if (!v.is_string()) fail(key, "expected one of " + list + ", got " + json_type_name(v));
     const auto s = v.get<std::string>();
     if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
-        fail(key, "unknown value " + quoted(s) + " (expected one of " + list + ")");
+        fail(key, "unknown value " + quote(s) + " (expected one of " + list + ")");
     }
     return s;
 }
@@ -230,8 +230,8 @@ void InputView::only(const std::vector<std::string_view>& known) const {
     for (const auto& [key, unused] : value_->items()) {
         if (std::find(known.begin(), known.end(), key) != known.end()) continue;
         std::vector<std::string> candidates(known.begin(), known.end());
-        std::string message = "unknown field " + quoted(key);
-        if (auto guess = did_you_mean(key, candidates)) message += " (did you mean " + quoted(*guess) + "?)";
+        std::string message = "unknown field " + quote(key);
+        if (auto guess = did_you_mean(key, candidates)) message += " (did you mean " + quote(*guess) + "?)";
         fail(key, message);
     }
 }
