@@ -1,0 +1,319 @@
+#include "models/dymol/card_deck.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "models/dymol/params.hpp"
+#include "sweep/error.hpp"
+
+namespace sweep::models::dymol {
+namespace {
+
+using nlohmann::json;
+
+std::string strip_blanks(const std::string& s) {
+    std::string out;
+    for (char c : s) if (c != ' ' && c != '\t' && c != '\r') out += c;
+    return out;
+}
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+class CardReader {
+public:
+    CardReader(const std::string& text, std::string file) : file_(std::move(file)) {
+        std::stringstream in(text);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            lines_.push_back(line);
+        }
+    }
+
+    bool at_end() const {
+        for (std::size_t i = next_; i < lines_.size(); ++i) if (!trim(lines_[i]).empty()) return false;
+        return true;
+    }
+
+    // Next card, padded to 80 columns.
+    const std::string& card(const std::string& what) {
+        if (next_ >= lines_.size()) {
+            throw FileInputError(file_, "line " + std::to_string(next_ + 1), "unexpected end of deck (expected " + what + ")");
+        }
+        current_ = lines_[next_++];
+        if (current_.size() < 80) current_.resize(80, ' ');
+        what_ = what;
+        return current_;
+    }
+    std::size_t line() const { return next_; }
+
+    std::string field(int first_col, int width) const { return current_.substr(static_cast<std::size_t>(first_col - 1), static_cast<std::size_t>(width)); }
+
+    double real(int first_col, int width, int decimals, const char* name) const {
+        try {
+            return fortran_real(field(first_col, width), decimals);
+        } catch (const std::invalid_argument&) {
+            fail(name, first_col, width, "a real number");
+        }
+    }
+    long long integer(int first_col, int width, const char* name) const {
+        try {
+            return fortran_integer(field(first_col, width));
+        } catch (const std::invalid_argument&) {
+            fail(name, first_col, width, "an integer");
+        }
+    }
+    [[noreturn]] void fail(const char* name, int first_col, int width, const char* expected) const {
+        throw FileInputError(file_, "line " + std::to_string(next_),
+                             what_ + ", columns " + std::to_string(first_col) + "-" + std::to_string(first_col + width - 1) +
+                                 " (" + name + "): expected " + expected + ", got \"" + trim(field(first_col, width)) + "\"");
+    }
+    [[noreturn]] void fail(const std::string& message) const {
+        throw FileInputError(file_, "line " + std::to_string(next_), message);
+    }
+
+private:
+    std::string file_;
+    std::vector<std::string> lines_;
+    std::size_t next_ = 0;
+    std::string current_;
+    std::string what_;
+};
+
+// Two values of an axle-pair card (8E10.3): (J=1,2).
+std::pair<double, double> pair_card(CardReader& r, const std::string& what, const char* name) {
+    r.card(what);
+    return {r.real(1, 10, 3, name), r.real(11, 10, 3, name)};
+}
+
+json side(double load, double sk, double cs, double tk, double ct) {
+    return {{"static_load_lb", load},
+            {"suspension_stiffness_lb_per_in", sk},
+            {"suspension_damping_lb_s_per_in", cs},
+            {"tire_stiffness_lb_per_in", tk},
+            {"tire_damping_lb_s_per_in", ct}};
+}
+
+json pavement(double pk, double cp, double wt) {
+    return {{"stiffness_lb_per_in", pk}, {"damping_lb_s_per_in", cp}, {"vibrating_weight_lb", wt}};
+}
+
+std::string number_text(double v) {
+    std::ostringstream out;
+    out.precision(10);
+    out << v;
+    return out.str();
+}
+
+DeckCase read_case(CardReader& r) {
+    DeckCase c;
+    auto note = [&](const std::string& s) { c.notes.push_back(s); };
+    const std::size_t first_line = r.line() + 1;
+    // Card 1: BMPWDT (dead), NREC, DSPACE, NLCROS, NRCRDI, NRCRDF
+    r.card("card 1");
+    const double card1_bump_width = r.real(1, 10, 2, "BMPWDT");
+    long long nrec = r.integer(11, 10, "NREC");
+    const double dspace = r.real(21, 10, 2, "DSPACE");
+    const long long nlcros = r.integer(31, 10, "NLCROS");
+    if (card1_bump_width != 0.0) note("card 1 BMPWDT is not used by the listing (card 29's is)");
+    json crossing;
+    if (nlcros != 0) {
+        r.card("card 2 (i)");
+        const char* names1[] = {"A1", "A2", "B1", "B2", "C1", "C2", "D1", "D2"};
+        double v1[8];
+        for (int i = 0; i < 8; ++i) v1[i] = r.real(1 + 10 * i, 10, 2, names1[i]);
+        r.card("card 2 (ii)");
+        const double t1 = r.real(1, 10, 2, "T1"), t2 = r.real(11, 10, 2, "T2"), ee = r.real(21, 10, 2, "EE");
+        r.card("card 3");
+        const char* names3[] = {"SM1", "SM2", "BH1", "BH2", "CH1", "CH2", "TH1", "TH2", "DH1", "DH2"};
+        double v3[10];
+        for (int i = 0; i < 10; ++i) v3[i] = r.real(1 + 5 * i, 5, 3, names3[i]);
+        crossing = {{"approach_length_in", v1[0]},     {"departure_length_in", v1[1]},
+                    {"ramp_length_in", v1[2]},         {"exit_ramp_length_in", v1[3]},
+                    {"gap_width_in", v1[4]},           {"exit_gap_width_in", v1[5]},
+                    {"flangeway_width_in", v1[6]},     {"exit_flangeway_width_in", v1[7]},
+                    {"rail_top_width_in", t1},         {"exit_rail_top_width_in", t2},
+                    {"middle_length_in", ee},          {"ramp_toe_step_in", v3[0]},
+                    {"exit_ramp_toe_step_in", v3[1]},  {"ramp_rise_in", v3[2]},
+                    {"exit_ramp_rise_in", v3[3]},      {"gap_depth_in", v3[4]},
+                    {"exit_gap_depth_in", v3[5]},      {"rail_height_in", v3[6]},
+                    {"exit_rail_height_in", v3[7]},    {"flangeway_depth_in", v3[8]},
+                    {"exit_flangeway_depth_in", v3[9]}};
+        // Main program: X = sum of all lengths; NREC = X/XDIST + 1 with XDIST = 750*DSPACE.
+        const double x = v1[0] + v1[1] + v1[2] + v1[3] + t1 + t2 + v1[4] + v1[5] + v1[6] + v1[7] + ee;
+        if (!(dspace > 0.0)) r.fail("card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
+        nrec = static_cast<long long>(x / (dspace * static_cast<double>(units::points_per_record))) + 1;
+    }
+    if (nrec == 0) {
+        r.fail("card 1: NREC = 0 selects a natural profile on tape 10, which is not part of the card deck; "
+               "convert it to CSV or HDF5 and give profile.measured.file");
+    }
+    if (nrec < 0) r.fail("card 1: NREC < 0 re-reads a profile tape left by an earlier run; not supported");
+    // READIN: cards 4-28
+    r.card("card 4");
+    const long long naxl = r.integer(1, 10, "NAXL");
+    const long long iexcit = r.integer(11, 10, "IEXCIT");
+    if (naxl != 2) note("card 4 NAXL = " + std::to_string(naxl) + " ignored: the model has two axles");
+    if (iexcit != 3) note("card 4 IEXCIT = " + std::to_string(iexcit) + " ignored (the listing expects 3)");
+    r.card("card 5");  // DSTR, DSTL, AMPR, AMPL, SPACER, SPACEL, WLR, WLL: printed only
+    r.card("card 6");  // V: overwritten from SPEED by DRIVER
+    r.card("card 7");
+    const double clotol = r.real(1, 10, 3, "CLOTOL");
+    const double tlim = r.real(11, 10, 3, "TLIM");
+    r.card("card 8");
+    const double x12 = r.real(1, 10, 3, "X1(2)");
+    const double wheelbase = std::abs(x12);
+    note("card 8 X1(2) = " + number_text(x12) + " in read as a wheelbase of " + number_text(wheelbase) +
+         " in with the rear axle trailing the front (the listing's sign convention, notes item 7)");
+    const auto [w1, w2] = pair_card(r, "card 9", "W(J)");
+    const auto [axawt1, axawt2] = pair_card(r, "card 10", "AXAWT(J)");
+    const auto [skr1, skr2] = pair_card(r, "card 11", "SKR(J)");
+    const auto [skl1, skl2] = pair_card(r, "card 12", "SKL(J)");
+    const auto [csr1, csr2] = pair_card(r, "card 13", "CSR(J)");
+    const auto [csl1, csl2] = pair_card(r, "card 14", "CSL(J)");
+    const auto [tkr1, tkr2] = pair_card(r, "card 15", "TKR(J)");
+    const auto [tkl1, tkl2] = pair_card(r, "card 16", "TKL(J)");
+    const auto [ctr1, ctr2] = pair_card(r, "card 17", "CTR(J)");
+    const auto [ctl1, ctl2] = pair_card(r, "card 18", "CTL(J)");
+    const auto [wr1, wr2] = pair_card(r, "card 19", "AXWTR(J)");
+    const auto [wl1, wl2] = pair_card(r, "card 20", "AXWTL(J)");
+    const auto [pkr1, pkr2] = pair_card(r, "card 21", "PKR(J)");
+    const auto [pkl1, pkl2] = pair_card(r, "card 22", "PKL(J)");
+    const auto [cpr1, cpr2] = pair_card(r, "card 23", "CPR(J)");
+    const auto [cpl1, cpl2] = pair_card(r, "card 24", "CPL(J)");
+    const auto [pvr1, pvr2] = pair_card(r, "card 25", "PVWTR(J)");
+    const auto [pvl1, pvl2] = pair_card(r, "card 26", "PVWTL(J)");
+    const std::string title = trim(r.card("card 27").substr(0, 64));
+    const std::string vehicle_class = trim(r.card("card 28").substr(0, 32));
+    // Card 29: SPEED, STRBMP, BMPHT, BMPWDT, BMPSPA, NPTTS (5G10.2, I10)
+    r.card("card 29");
+    const double speed = r.real(1, 10, 2, "SPEED");
+    const double strbmp = r.real(11, 10, 2, "STRBMP");
+    const double bmpht = r.real(21, 10, 2, "BMPHT");
+    const double bmpwdt = r.real(31, 10, 2, "BMPWDT");
+    const double bmpspa = r.real(41, 10, 2, "BMPSPA");
+
+    json in;
+    in["title"] = title;
+    in["vehicle"] = {
+        {"name", vehicle_class},
+        {"wheelbase_in", wheelbase},
+        {"front", {{"track_width_in", w1}, {"assembly_weight_lb", axawt1},
+                   {"right", side(wr1, skr1, csr1, tkr1, ctr1)}, {"left", side(wl1, skl1, csl1, tkl1, ctl1)}}},
+        {"rear", {{"track_width_in", w2}, {"assembly_weight_lb", axawt2},
+                  {"right", side(wr2, skr2, csr2, tkr2, ctr2)}, {"left", side(wl2, skl2, csl2, tkl2, ctl2)}}}};
+    in["pavement"] = {{"front", {{"right", pavement(pkr1, cpr1, pvr1)}, {"left", pavement(pkl1, cpl1, pvl1)}}},
+                      {"rear", {{"right", pavement(pkr2, cpr2, pvr2)}, {"left", pavement(pkl2, cpl2, pvl2)}}}};
+    if (!crossing.is_null()) in["crossing"] = crossing;
+    // FBUMP is active when STRBMP > 0, BMPWDT != 0 and NMBMPS != 0; NMBMPS is forced to 4 (NREC != 0).
+    if (strbmp > 0.0 && bmpwdt != 0.0) {
+        in["bumps"] = {{"start_in", strbmp}, {"height_in", bmpht}, {"width_in", bmpwdt}, {"spacing_in", bmpspa}, {"count", 4}};
+        note("card 29 bumps: NMBMPS forced to 4 as the main program does whenever NREC != 0");
+    }
+    in["profile"] = {{"spacing_in", dspace},
+                     {"length_in", static_cast<double>(nrec) * static_cast<double>(units::points_per_record) * dspace}};
+    in["speed_mph"] = speed;
+    in["time_limit_s"] = tlim;
+    in["output_every_steps"] = 2;
+    in["solver"] = {{"tolerance", clotol}, {"max_passes", 31}};
+    note("case from line " + std::to_string(first_line) + ": " + std::to_string(nrec) + " profile records of 750 points; "
+         "cards 5-6 and card 7 IFREQ/NBR/NBL, card 29 NPTTS are not used by the listing");
+    c.input = std::move(in);
+    return c;
+}
+
+}  // namespace
+
+double fortran_real(const std::string& field, int implied_decimals) {
+    const std::string s = strip_blanks(field);
+    if (s.empty()) return 0.0;
+    // Split mantissa and exponent: "1.5E+02", "1.5D2", "1.5+02".
+    std::size_t exp_at = std::string::npos;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        const char ch = static_cast<char>(std::toupper(static_cast<unsigned char>(s[i])));
+        if (ch == 'E' || ch == 'D' || ((ch == '+' || ch == '-') && std::isdigit(static_cast<unsigned char>(s[i - 1])))) {
+            exp_at = i;
+            break;
+        }
+    }
+    std::string mantissa = s.substr(0, exp_at);
+    long exponent = 0;
+    if (exp_at != std::string::npos) {
+        std::string e = s.substr(exp_at);
+        if (e[0] == 'E' || e[0] == 'e' || e[0] == 'D' || e[0] == 'd') e = e.substr(1);
+        char* end = nullptr;
+        if (e.empty()) throw std::invalid_argument("exponent");
+        exponent = std::strtol(e.c_str(), &end, 10);
+        if (*end != '\0') throw std::invalid_argument("exponent");
+    }
+    bool digits = false, point = false;
+    for (std::size_t i = 0; i < mantissa.size(); ++i) {
+        const char ch = mantissa[i];
+        if (std::isdigit(static_cast<unsigned char>(ch))) digits = true;
+        else if (ch == '.' && !point) point = true;
+        else if (!((ch == '+' || ch == '-') && i == 0)) throw std::invalid_argument("mantissa");
+    }
+    if (!digits) throw std::invalid_argument("mantissa");
+    double value = std::strtod(mantissa.c_str(), nullptr);
+    if (!point) value /= std::pow(10.0, implied_decimals);  // Fw.d: no point means d implied decimals
+    if (exponent != 0) value *= std::pow(10.0, static_cast<double>(exponent));
+    return value;
+}
+
+long long fortran_integer(const std::string& field) {
+    const std::string s = strip_blanks(field);
+    if (s.empty()) return 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!(std::isdigit(static_cast<unsigned char>(s[i])) || ((s[i] == '+' || s[i] == '-') && i == 0 && s.size() > 1))) {
+            throw std::invalid_argument("integer");
+        }
+    }
+    return std::stoll(s);
+}
+
+std::vector<DeckCase> read_deck(const std::string& text, const std::string& file_name) {
+    CardReader reader(text, file_name);
+    std::vector<DeckCase> cases;
+    while (!reader.at_end()) cases.push_back(read_case(reader));
+    if (cases.empty()) throw FileInputError(file_name, "line 1", "empty deck (expected cards 1-29 of at least one case)");
+    return cases;
+}
+
+json deck_study(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw FileInputError(file.string(), "", "cannot open the deck");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const auto cases = read_deck(buffer.str(), file.string());
+    json study;
+    study["name"] = file.stem().string();
+    study["model"] = "dymol";
+    std::string description = "Imported by `sweep import dymol-deck` from " + file.filename().string() + " (" +
+                              std::to_string(cases.size()) + (cases.size() == 1 ? " case" : " cases") + ").";
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        for (const auto& n : cases[k].notes) description += " Case " + std::to_string(k + 1) + ": " + n + ".";
+    }
+    study["description"] = description;
+    study["base"] = cases.front().input;
+    json entries = json::array();
+    entries.push_back({{"title", cases.front().input["title"]}});
+    for (std::size_t k = 1; k < cases.size(); ++k) {
+        json entry = cases[k].input;
+        for (const auto& [key, unused] : cases.front().input.items()) {
+            if (!entry.contains(key)) entry[key] = nullptr;  // absent in this case: no crossing / no bumps
+        }
+        entries.push_back(entry);
+    }
+    study["axes"] = json::array({{{"cases", entries}}});
+    study["outputs"] = {{"series", false}};
+    return study;
+}
+
+}  // namespace sweep::models::dymol
