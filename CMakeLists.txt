@@ -12,7 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -31,7 +31,7 @@ endif()
 add_subdirectory(engine)
 
 # Each model is a library under models/<name>/ that only sees the model interface (sweep_model_api).
-set(SWEEP_MODELS train dymol obstacle)
+set(SWEEP_MODELS "train;dymol;obstacle" CACHE STRING "Models to build (a subset speeds up work on one model)")
 set(SWEEP_PRESENT_MODELS "")
 foreach(model IN LISTS SWEEP_MODELS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)

@@ -3,3 +3,35 @@ add_library(sweep_model_api STATIC src/input.cpp)
 target_include_directories(sweep_model_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sweep_model_api PUBLIC nlohmann_json::nlohmann_json PRIVATE sweep_warnings)
 target_compile_features(sweep_model_api PUBLIC cxx_std_20)
+
+# Build provenance, regenerated at every build.
+get_filename_component(SWEEP_COMPILER_NAME ${CMAKE_CXX_COMPILER} NAME)
+set(SWEEP_VERSION ${PROJECT_VERSION})
+set(SWEEP_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} (${SWEEP_COMPILER_NAME})")
+set(SWEEP_BUILD_TYPE ${CMAKE_BUILD_TYPE})
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+set(SWEEP_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
+set(SWEEP_EIGEN_VERSION ${Eigen3_VERSION})
+set(SWEEP_TBB_VERSION ${TBB_VERSION})
+set(SWEEP_HDF5_VERSION ${HDF5_VERSION})
+set(SWEEP_NLOHMANN_VERSION ${nlohmann_json_VERSION})
+set(SWEEP_CLI11_VERSION ${CLI11_VERSION})
+set(GIT_COMMIT "@GIT_COMMIT@")  # filled in at build time by cmake/build_info.cmake
+set(GIT_DIRTY "@GIT_DIRTY@")
+configure_file(src/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp.in2 @ONLY)
+add_custom_target(sweep_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DINPUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp.in2
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
+  COMMENT "build provenance (git commit, dirty flag)")
+
+# sweep_engine: studies, plans, validation, the runner and the results files. Knows no model.
+add_library(sweep_engine STATIC
+  src/json_path.cpp src/axes.cpp src/study_json.cpp src/hash.cpp src/validate.cpp
+  src/h5.cpp src/h5_writer.cpp src/h5_reader.cpp src/runner.cpp src/provenance.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_dependencies(sweep_engine sweep_build_info)
+target_include_directories(sweep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(sweep_engine PUBLIC sweep_model_api TBB::tbb Threads::Threads
+                      PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES} sweep_warnings)
+target_compile_features(sweep_engine PUBLIC cxx_std_20)

@@ -1,0 +1,35 @@
+// The `sweep` command line: one setup function per subcommand, each registering its options on
+// the CLI11 app and a callback that does the work.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "sweep/registry.hpp"
+
+namespace sweep::cli {
+
+enum Exit : int { ok = 0, some_failed = 1, bad_input = 2, interrupted = 3 };
+
+struct Context {
+    const Registry& registry;
+    std::string command_line;
+    int exit_code = Exit::ok;
+};
+
+void setup_run(CLI::App& app, Context& context);
+void setup_plan(CLI::App& app, Context& context);
+void setup_validate(CLI::App& app, Context& context);
+void setup_models(CLI::App& app, Context& context);
+void setup_info(CLI::App& app, Context& context);
+void setup_export(CLI::App& app, Context& context);
+void setup_import(CLI::App& app, Context& context);
+void setup_model_commands(CLI::App& app, Context& context);
+
+// Entry point shared by the `sweep` binary and the test binary (which adds test models).
+int sweep_main(int argc, char** argv, const Registry& registry);
+
+}  // namespace sweep::cli

@@ -1,0 +1,95 @@
+// sweep info OUT.h5 [--failures]  and  sweep export OUT.h5 [--csv FILE] [--columns a,b,...]
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+
+#include "../src/h5.hpp"
+#include "cli.hpp"
+#include "sweep/error.hpp"
+#include "sweep/results.hpp"
+
+namespace sweep::cli {
+namespace {
+
+void info(const std::string& path, bool failures) {
+    const ResultsSummary s = read_summary(path);
+    const std::string name = s.study.value("name", std::string());
+    std::cout << "study      " << name << " (sha256 " << s.study_sha256.substr(0, 16) << ")\n";
+    std::cout << "model      " << s.model << " " << s.model_version << '\n';
+    std::cout << "runs       " << s.rows << " in this file of " << s.run_count << " in the study: " << s.ok << " ok, " << s.failed
+              << " failed, " << s.not_run << " not run\n";
+    const auto& p = s.provenance;
+    auto attr = [&](const char* key) { return p.contains(key) ? (p[key].is_string() ? p[key].get<std::string>() : p[key].dump()) : std::string("?"); };
+    std::cout << "provenance " << attr("user") << "@" << attr("host") << ", " << attr("started_utc") << " .. " << attr("finished_utc")
+              << ", " << attr("wall_s") << " s on " << attr("threads") << " threads, shard " << attr("shard") << '\n';
+    std::cout << "build      sweep " << attr("sweep_version") << " commit " << attr("git_commit")
+              << (attr("git_dirty") == "1" ? " (dirty)" : "") << ", " << attr("compiler") << " " << attr("build_type") << '\n';
+    std::cout << "command    " << attr("command_line") << '\n';
+
+    const ResultsTable table = read_table(path);
+    if (const auto* wall = table.column("wall_s")) {
+        std::vector<std::size_t> order(wall->size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::erase_if(order, [&](std::size_t i) { return !((*wall)[i] >= 0); });
+        const std::size_t top = std::min<std::size_t>(5, order.size());
+        std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(top), order.end(),
+                          [&](std::size_t a, std::size_t b) { return (*wall)[a] > (*wall)[b]; });
+        std::cout << "slowest   ";
+        for (std::size_t k = 0; k < top; ++k) std::cout << " run " << table.run_id[order[k]] << " " << (*wall)[order[k]] << " s;";
+        std::cout << '\n';
+    }
+    std::cout << "columns (" << s.columns.size() << ")\n";
+    for (const auto& c : s.columns) {
+        std::cout << "  " << c.name << " [" << c.units << "] " << c.role << ": " << c.description << '\n';
+    }
+    if (failures) {
+        std::cout << "failures (" << s.failed << ")\n";
+        for (std::size_t r = 0; r < table.run_id.size(); ++r) {
+            if (table.status[r] == 1) std::cout << "  run " << table.run_id[r] << ": " << table.failure_message[r] << '\n';
+        }
+    }
+}
+
+std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (start <= text.size() && !text.empty()) {
+        const auto comma = text.find(',', start);
+        out.push_back(text.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+}  // namespace
+
+void setup_info(CLI::App& app, Context&) {
+    auto path = std::make_shared<std::string>();
+    auto failures = std::make_shared<bool>(false);
+    auto* cmd = app.add_subcommand("info", "summarise a results file: study, run counts, columns, provenance");
+    cmd->add_option("results", *path, "results file (HDF5)")->required();
+    cmd->add_flag("--failures", *failures, "list the failed runs with their messages");
+    cmd->callback([path, failures] { info(*path, *failures); });
+}
+
+void setup_export(CLI::App& app, Context&) {
+    auto path = std::make_shared<std::string>();
+    auto csv = std::make_shared<std::string>();
+    auto columns = std::make_shared<std::string>();
+    auto* cmd = app.add_subcommand("export", "write /runs as a flat CSV table");
+    cmd->add_option("results", *path, "results file (HDF5)")->required();
+    cmd->add_option("--csv", *csv, "CSV file to write (default: standard output)");
+    cmd->add_option("--columns", *columns, "comma-separated column names (default: all)");
+    cmd->callback([path, csv, columns] {
+        if (csv->empty()) {
+            export_csv(*path, std::cout, split(*columns));
+            return;
+        }
+        std::ofstream out(*csv);
+        if (!out) throw FileInputError(*csv, "", "cannot write the CSV file");
+        export_csv(*path, out, split(*columns));
+    });
+}
+
+}  // namespace sweep::cli

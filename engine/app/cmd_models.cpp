@@ -1,0 +1,114 @@
+// sweep models [MODEL] [--format text|json]
+#include <iostream>
+
+#include "cli.hpp"
+#include "sweep/error.hpp"
+#include "sweep/input.hpp"
+
+namespace sweep::cli {
+namespace {
+
+std::string type_name(ValueType type) {
+    switch (type) {
+    case ValueType::number: return "number";
+    case ValueType::integer: return "integer";
+    case ValueType::boolean: return "boolean";
+    case ValueType::string: return "string";
+    case ValueType::object: return "object";
+    case ValueType::array: return "array";
+    case ValueType::any: return "any";
+    }
+    return "any";
+}
+
+std::string range_text(const ParameterDecl& d) {
+    if (!d.choices.empty()) {
+        std::string s;
+        for (const auto& c : d.choices) s += (s.empty() ? "" : "|") + c;
+        return s;
+    }
+    Range r{d.minimum, d.maximum};
+    return d.minimum || d.maximum ? r.describe() : "";
+}
+
+json describe(const Model& m) {
+    json params = json::array(), outputs = json::array(), series = json::array(), importers = json::array(), commands = json::array();
+    for (const auto& d : m.parameters()) {
+        params.push_back({{"path", d.path}, {"type", type_name(d.type)}, {"unit", d.unit}, {"default", d.default_value},
+                          {"range", range_text(d)}, {"description", d.description}});
+    }
+    for (const auto& d : m.outputs()) {
+        outputs.push_back({{"name", d.name}, {"unit", d.unit}, {"description", d.description}, {"indexed", d.indexed}});
+    }
+    for (const auto& d : m.series()) series.push_back({{"name", d.name}, {"unit", d.unit}, {"description", d.description}});
+    for (const auto& i : m.importers()) importers.push_back({{"name", i.name}, {"summary", i.summary}});
+    for (const auto& c : m.commands()) commands.push_back({{"name", c.name}, {"summary", c.summary}});
+    return {{"name", std::string(m.name())}, {"version", std::string(m.version())}, {"description", std::string(m.description())},
+            {"parameters", params}, {"outputs", outputs}, {"series", series}, {"importers", importers}, {"commands", commands}};
+}
+
+void print_text(const json& d) {
+    std::cout << d["name"].get<std::string>() << " " << d["version"].get<std::string>() << ": " << d["description"].get<std::string>()
+              << "\n\nparameters (path, type, unit, default, range: meaning)\n";
+    for (const auto& p : d["parameters"]) {
+        std::cout << "  " << p["path"].get<std::string>() << "  " << p["type"].get<std::string>() << "  ["
+                  << p["unit"].get<std::string>() << "]  default " << (p["default"].is_null() ? "required" : p["default"].dump())
+                  << (p["range"].get<std::string>().empty() ? "" : "  " + p["range"].get<std::string>()) << ": "
+                  << p["description"].get<std::string>() << '\n';
+    }
+    std::cout << "\noutputs (name [unit]: meaning; {i} = one column per index)\n";
+    for (const auto& o : d["outputs"]) {
+        std::cout << "  " << o["name"].get<std::string>() << " [" << o["unit"].get<std::string>() << "]: "
+                  << o["description"].get<std::string>() << '\n';
+    }
+    if (!d["series"].empty()) {
+        std::cout << "\nseries (with \"outputs\": {\"series\": true})\n";
+        for (const auto& s : d["series"]) {
+            std::cout << "  " << s["name"].get<std::string>() << " [" << s["unit"].get<std::string>() << "]: "
+                      << s["description"].get<std::string>() << '\n';
+        }
+    }
+    for (const auto& i : d["importers"]) {
+        std::cout << "\nimporter: sweep import " << i["name"].get<std::string>() << " FILE: " << i["summary"].get<std::string>() << '\n';
+    }
+    for (const auto& c : d["commands"]) {
+        std::cout << "command: sweep " << c["name"].get<std::string>() << ": " << c["summary"].get<std::string>() << '\n';
+    }
+}
+
+}  // namespace
+
+void setup_models(CLI::App& app, Context& context) {
+    auto name = std::make_shared<std::string>();
+    auto format = std::make_shared<std::string>("text");
+    auto* cmd = app.add_subcommand("models", "list the models; with a name, its parameters and outputs");
+    cmd->add_option("model", *name, "model name");
+    cmd->add_option("--format", *format, "text or json")->check(CLI::IsMember({"text", "json"}));
+    cmd->callback([name, format, &context] {
+        if (name->empty()) {
+            json all = json::array();
+            for (const auto& m : context.registry.models()) all.push_back(describe(*m));
+            if (*format == "json") {
+                std::cout << all.dump(2) << '\n';
+                return;
+            }
+            for (const auto& m : context.registry.models()) {
+                std::cout << m->name() << "  " << m->version() << "  " << m->description() << '\n';
+            }
+            return;
+        }
+        const auto model = context.registry.find(*name);
+        if (!model) {
+            std::vector<std::string> names;
+            for (const auto& m : context.registry.models()) names.emplace_back(m->name());
+            std::string message = "unknown model \"" + *name + "\"";
+            if (auto guess = did_you_mean(*name, names)) message += " (did you mean \"" + *guess + "\"?)";
+            throw InputError("", message);
+        }
+        const json d = describe(*model);
+        if (*format == "json") std::cout << d.dump(2) << '\n';
+        else print_text(d);
+    });
+}
+
+}  // namespace sweep::cli

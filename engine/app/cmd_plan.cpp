@@ -1,0 +1,126 @@
+// sweep plan STUDY.json [--limit N] [--format table|csv|json]  and  sweep validate STUDY.json
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "sweep/study.hpp"
+#include "sweep/validate.hpp"
+
+namespace sweep::cli {
+namespace {
+
+struct PlanArgs {
+    std::string study;
+    std::uint64_t limit = 10;
+    std::string format = "table";
+    bool force = false;
+};
+
+std::string cell(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+
+// Rough size of the results file: 8 bytes a numeric cell before compression, plus the fixed part.
+std::uint64_t estimate_bytes(const Model& model, const RunPlan& plan) {
+    std::uint64_t columns = 4;
+    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
+    for (const auto& decl : model.outputs()) columns += decl.indexed ? 8 : 1;  // a guess of 8 per indexed family
+    return plan.run_count() * columns * 8 + 64 * 1024;
+}
+
+void plan(const PlanArgs& args, Context& context) {
+    const Study study = load_study(args.study);
+    const auto model = resolve_model(study, context.registry);
+    const RunPlan run_plan = validate_study(study, *model, {.force = args.force});
+    const std::uint64_t shown = std::min<std::uint64_t>(args.limit, run_plan.run_count());
+
+    json axes = json::array();
+    std::vector<std::string> headers;
+    for (const auto& axis : run_plan.axes()) {
+        json a = {{"pointer", axis.pointer}, {"kind", std::string(to_string(axis.kind))}, {"size", axis.size()}};
+        json params = json::array();
+        if (axis.kind == Axis::Kind::cases) {
+            params.push_back(axis.case_column);
+            headers.push_back(axis.case_column);
+        }
+        for (const auto& p : axis.params) {
+            params.push_back(p.path.text());
+            headers.push_back(p.path.text());
+        }
+        a["params"] = params;
+        axes.push_back(a);
+    }
+    json runs = json::array();
+    for (std::uint64_t id = 0; id < shown; ++id) {
+        json point = run_plan.point(id);
+        const auto idx = run_plan.indices(id);
+        for (std::size_t a = 0; a < run_plan.axes().size(); ++a) {
+            if (run_plan.axes()[a].kind == Axis::Kind::cases) point[run_plan.axes()[a].case_column] = idx[a];
+        }
+        runs.push_back({{"run_id", id}, {"values", point}});
+    }
+    const auto bytes = estimate_bytes(*model, run_plan);
+
+    if (args.format == "json") {
+        std::cout << json{{"study", study.name},     {"model", std::string(model->name())}, {"run_count", run_plan.run_count()},
+                          {"axes", axes},            {"runs", runs},
+                          {"estimated_output_bytes", bytes}}
+                         .dump(2)
+                  << '\n';
+        return;
+    }
+    if (args.format == "csv") {
+        std::cout << "run_id";
+        for (const auto& h : headers) std::cout << ',' << h;
+        std::cout << '\n';
+        for (const auto& r : runs) {
+            std::cout << r["run_id"].get<std::uint64_t>();
+            for (const auto& h : headers) std::cout << ',' << cell(r["values"][h]);
+            std::cout << '\n';
+        }
+        return;
+    }
+    std::cout << "study " << study.name << " (model " << model->name() << " " << model->version() << ")\n";
+    std::cout << run_plan.run_count() << " runs; estimated output " << std::fixed << std::setprecision(1)
+              << static_cast<double>(bytes) / 1e6 << " MB (uncompressed)\n";
+    for (const auto& a : axes) {
+        std::cout << "  axis " << a["pointer"].get<std::string>() << " (" << a["kind"].get<std::string>() << ", "
+                  << a["size"].get<std::size_t>() << "): ";
+        std::string names;
+        for (const auto& p : a["params"]) names += (names.empty() ? "" : ", ") + p.get<std::string>();
+        std::cout << names << '\n';
+    }
+    std::cout << "first " << shown << " runs:\n  run_id";
+    for (const auto& h : headers) std::cout << "  " << h;
+    std::cout << '\n';
+    for (const auto& r : runs) {
+        std::cout << "  " << r["run_id"].get<std::uint64_t>();
+        for (const auto& h : headers) std::cout << "  " << cell(r["values"][h]);
+        std::cout << '\n';
+    }
+}
+
+}  // namespace
+
+void setup_plan(CLI::App& app, Context& context) {
+    auto args = std::make_shared<PlanArgs>();
+    auto* cmd = app.add_subcommand("plan", "dry run: run count, axes, first runs, estimated output size");
+    cmd->add_option("study", args->study, "study file (JSON)")->required();
+    cmd->add_option("--limit", args->limit, "how many runs to list")->default_val(10);
+    cmd->add_option("--format", args->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
+    cmd->add_flag("--force", args->force, "allow more runs than the study's limit");
+    cmd->callback([args, &context] { plan(*args, context); });
+}
+
+void setup_validate(CLI::App& app, Context& context) {
+    auto study = std::make_shared<std::string>();
+    auto* cmd = app.add_subcommand("validate", "check a study against its model's parameters (exit 0 ok, 2 bad)");
+    cmd->add_option("study", *study, "study file (JSON)")->required();
+    cmd->callback([study, &context] {
+        const Study s = load_study(*study);
+        const auto model = resolve_model(s, context.registry);
+        const RunPlan p = validate_study(s, *model);
+        std::cout << *study << ": ok (" << p.run_count() << " runs of model " << model->name() << ")\n";
+    });
+}
+
+}  // namespace sweep::cli

@@ -1,0 +1,139 @@
+// sweep run STUDY.json [-o OUT.h5] [-j N] [--force] [--shard K/N] [--quiet] [--fail-fast]
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "cli.hpp"
+#include "progress.hpp"
+#include "sweep/error.hpp"
+#include "sweep/provenance.hpp"
+#include "sweep/results.hpp"
+#include "sweep/runner.hpp"
+#include "sweep/study.hpp"
+#include "sweep/validate.hpp"
+
+namespace sweep::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_interrupt(int) {
+    g_interrupted = true;
+    std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+    std::signal(SIGTERM, SIG_DFL);
+}
+
+struct RunArgs {
+    std::string study;
+    std::string output;
+    int threads = 0;
+    bool force = false;
+    bool resume = false;
+    bool quiet = false;
+    bool fail_fast = false;
+    std::string shard;
+    double time_budget_s = 0.0;
+};
+
+Selection parse_shard(const std::string& text, std::uint64_t run_count) {
+    Selection selection{run_count, 0, 1};
+    if (text.empty()) return selection;
+    const auto slash = text.find('/');
+    try {
+        if (slash == std::string::npos) throw std::invalid_argument("no slash");
+        std::size_t used = 0;
+        const auto k = std::stoull(text.substr(0, slash), &used);
+        if (used != slash) throw std::invalid_argument("junk");
+        const auto n = std::stoull(text.substr(slash + 1), &used);
+        if (used != text.size() - slash - 1) throw std::invalid_argument("junk");
+        if (n == 0 || k >= n) throw std::invalid_argument("range");
+        selection.shard_index = k;
+        selection.shard_count = n;
+    } catch (const std::exception&) {
+        throw InputError("--shard", "\"" + text + "\" is not a shard (expected K/N with 0 <= K < N, e.g. 0/4)");
+    }
+    return selection;
+}
+
+fs::path output_path(const RunArgs& args, const Study& study, const Selection& selection) {
+    fs::path out;
+    if (!args.output.empty()) out = args.output;
+    else if (study.output) out = *study.output;
+    else out = study.file.stem().string() + ".h5";
+    if (!selection.whole() && args.output.empty()) {
+        out.replace_extension(".shard-" + std::to_string(selection.shard_index) + "-of-" +
+                              std::to_string(selection.shard_count) + ".h5");
+    }
+    return out;
+}
+
+void run(const RunArgs& args, Context& context) {
+    if (args.resume) {
+        throw InputError("--resume", "resuming is not available in this build yet (rerun the study, or run the missing shards)");
+    }
+    const Study study = load_study(args.study);
+    const auto model = resolve_model(study, context.registry);
+    const RunPlan plan = validate_study(study, *model, {.force = args.force});
+    const Selection selection = parse_shard(args.shard, plan.run_count());
+    const fs::path out = output_path(args, study, selection);
+    if (fs::exists(out) && !args.force) {
+        throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
+    }
+    if (out.has_parent_path()) fs::create_directories(out.parent_path());
+
+    RunnerOptions options;
+    options.threads = args.threads < 0 ? 0u : static_cast<unsigned>(args.threads);
+    options.selection = selection;
+    options.fail_fast = args.fail_fast;
+    if (args.time_budget_s > 0) options.time_budget_s = args.time_budget_s;
+    options.interrupt = &g_interrupted;
+    ProgressPrinter printer(args.quiet, stderr);
+    options.on_progress = [&](const Progress& p) { printer.update(p); };
+
+    json provenance = build_provenance();
+    provenance["command_line"] = context.command_line;
+    provenance["threads"] = static_cast<std::int64_t>(resolve_threads(options.threads));
+    provenance["shard"] = std::to_string(selection.shard_index) + "/" + std::to_string(selection.shard_count);
+    provenance["started_utc"] = utc_now_iso8601();
+
+    ResultsWriter writer(out, study, *model, plan, selection, provenance);
+    g_interrupted = false;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    const RunnerSummary summary = run_study(study, *model, plan, writer, options);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    printer.finish();
+    writer.close({{"finished_utc", utc_now_iso8601()}, {"wall_s", summary.wall_s},
+                  {"interrupted", summary.interrupted ? 1 : 0}});
+
+    if (!args.quiet) {
+        std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok << " ok, " << summary.failed
+                  << " failed, " << summary.not_run << " not run in " << summary.wall_s << " s on " << summary.threads
+                  << " threads -> " << out.string() << '\n';
+    }
+    if (summary.interrupted) context.exit_code = Exit::interrupted;
+    else if (summary.failed > 0 || summary.not_run > 0) context.exit_code = Exit::some_failed;
+    else context.exit_code = Exit::ok;
+}
+
+}  // namespace
+
+void setup_run(CLI::App& app, Context& context) {
+    auto args = std::make_shared<RunArgs>();
+    auto* cmd = app.add_subcommand("run", "run a study and write its results (HDF5)");
+    cmd->add_option("study", args->study, "study file (JSON)")->required();
+    cmd->add_option("-o,--output", args->output, "results file (default: the study's \"output\", else STUDY.h5)");
+    cmd->add_option("-j,--threads", args->threads, "threads (0 = every core)")->default_val(0);
+    cmd->add_flag("--force", args->force, "overwrite an existing output; allow more runs than the study's limit");
+    cmd->add_flag("--resume", args->resume, "continue an interrupted study");
+    cmd->add_option("--shard", args->shard, "run only shard K of N: run_id % N == K (e.g. 0/4)");
+    cmd->add_flag("-q,--quiet", args->quiet, "no progress or summary on stderr");
+    cmd->add_flag("--fail-fast", args->fail_fast, "stop taking new runs after the first failure");
+    cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)");
+    cmd->callback([args, &context] { run(*args, context); });
+}
+
+}  // namespace sweep::cli

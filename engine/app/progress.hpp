@@ -1,0 +1,28 @@
+// Progress reporting: one updating line on a terminal, a line about every 10 % (or 30 s) otherwise.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "sweep/runner.hpp"
+
+namespace sweep::cli {
+
+class ProgressPrinter {
+public:
+    ProgressPrinter(bool quiet, std::FILE* stream);
+    void update(const Progress& progress);
+    void finish();
+
+private:
+    std::string line(const Progress& progress) const;
+
+    bool quiet_;
+    bool tty_;
+    std::FILE* stream_;
+    double last_print_s_ = -1.0;
+    std::uint64_t next_decile_ = 1;
+    bool printed_ = false;
+};
+
+}  // namespace sweep::cli

@@ -1,0 +1,62 @@
+// Axes of a study and the lazy run plan: run_id -> parameter values, without materialising the grid.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sweep/json_path.hpp"
+
+namespace sweep {
+
+using json = nlohmann::json;
+
+struct AxisParam {
+    ParamPath path;
+    std::vector<json> values;
+};
+
+struct Axis {
+    enum class Kind { values, range, linspace, zip, cases, sample };
+
+    Kind kind = Kind::values;
+    std::string pointer;             // where it is in the study, e.g. "/axes/2"
+    std::vector<AxisParam> params;   // values/range/linspace: one; zip and sample: several; cases: none
+    std::vector<json> cases;         // cases: partial inputs merged into the run input
+    std::string case_column;         // cases: name of the case-index column ("case" unless named)
+    std::vector<std::string> case_labels;  // cases: optional label per case
+
+    std::size_t size() const;
+    void apply(std::size_t index, json& input) const;  // writes this axis's values for `index`
+    // Whether every value is a number (for /tables dimension scales).
+    bool numeric_single_param() const;
+};
+
+std::string_view to_string(Axis::Kind kind);
+
+class RunPlan {
+public:
+    RunPlan() = default;
+    RunPlan(json base, std::vector<Axis> axes);  // throws InputError if the product overflows
+
+    std::uint64_t run_count() const noexcept { return run_count_; }
+    const std::vector<Axis>& axes() const noexcept { return axes_; }
+    const json& base() const noexcept { return base_; }
+
+    std::vector<std::size_t> indices(std::uint64_t run_id) const;  // per axis, first axis slowest
+    json input(std::uint64_t run_id) const;                           // the complete model input
+    // The swept values of the run as a canonical object {"param": value, ..., "case": i}; its hash
+    // identifies the run's point independently of the run_id.
+    json point(std::uint64_t run_id) const;
+    std::uint64_t point_hash(std::uint64_t run_id) const;
+
+private:
+    json base_;
+    std::vector<Axis> axes_;
+    std::vector<std::uint64_t> strides_;
+    std::uint64_t run_count_ = 1;
+};
+
+}  // namespace sweep

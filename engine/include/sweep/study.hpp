@@ -1,0 +1,54 @@
+// A study file: which model, a base input, axes to sweep, where results go.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sweep/axes.hpp"
+
+namespace sweep {
+
+// Where an inlined $ref came from, so an error inside it can name the right file.
+struct RefOrigin {
+    std::string pointer;          // pointer in the inlined study where the referenced content sits
+    std::filesystem::path file;   // the referenced file
+};
+
+struct Study {
+    std::filesystem::path file;
+    std::string source_text;      // the file as given, verbatim
+    json document;                // the study with every $ref inlined
+    std::string sha256;           // of the canonical (sorted-key, compact) dump of `document`
+
+    std::string name;
+    std::string model;
+    std::string description;
+    json base = json::object();
+    std::vector<Axis> axes;
+    bool want_series = false;
+    std::optional<std::string> output;     // relative paths are relative to the working directory
+    std::optional<double> time_budget_s;   // per run; the model's default otherwise
+    std::uint64_t max_runs = 10'000'000;   // "limits": {"max_runs": N}; --force overrides
+
+    std::vector<RefOrigin> refs;
+
+    // The file and the pointer inside it for a pointer into `document` (follows $ref origins).
+    std::pair<std::filesystem::path, std::string> locate(const std::string& pointer) const;
+};
+
+// Reads and parses a study (JSON syntax, $ref, the study's own structure). Model-specific checks
+// are sweep::validate_study's job. Throws FileInputError.
+Study load_study(const std::filesystem::path& file);
+
+// Parses a study from text (used by load_study and by tests); `file` names it in errors and is the
+// base directory for $ref.
+Study parse_study(const std::string& text, const std::filesystem::path& file);
+
+// Canonical JSON text: sorted keys, no spaces, numbers as nlohmann prints them (round-trip exact).
+std::string canonical_dump(const json& value);
+
+}  // namespace sweep

@@ -1,0 +1,29 @@
+// Checks a study against its model's declarations before anything runs.
+#pragma once
+
+#include <memory>
+
+#include "sweep/axes.hpp"
+#include "sweep/model.hpp"
+#include "sweep/registry.hpp"
+#include "sweep/study.hpp"
+
+namespace sweep {
+
+struct ValidateOptions {
+    bool force = false;  // allow more runs than the study's limit
+    // model.check() is called on the first run's input varied one axis value at a time; past this
+    // many values on one axis the rest are left to run time (recorded as invalid_input failures).
+    std::size_t max_checked_values_per_axis = 100'000;
+};
+
+// Resolves the model, checks every swept path, value type and range, the base input and the
+// model's own rules. Throws FileInputError naming the study (or $ref) file and pointer.
+std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& registry);
+RunPlan validate_study(const Study& study, const Model& model, const ValidateOptions& options = {});
+
+// The declaration a parameter path is governed by (exact, or an open container above it), or
+// nullptr. Used for column units and descriptions.
+const ParameterDecl* find_declaration(const Model& model, const ParamPath& path);
+
+}  // namespace sweep

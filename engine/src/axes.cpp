@@ -1,0 +1,90 @@
+#include "sweep/axes.hpp"
+
+#include <limits>
+
+#include "sweep/error.hpp"
+#include "sweep/hash.hpp"
+#include "sweep/study.hpp"
+
+namespace sweep {
+
+std::string_view to_string(Axis::Kind kind) {
+    switch (kind) {
+    case Axis::Kind::values: return "values";
+    case Axis::Kind::range: return "range";
+    case Axis::Kind::linspace: return "linspace";
+    case Axis::Kind::zip: return "zip";
+    case Axis::Kind::cases: return "cases";
+    case Axis::Kind::sample: return "sample";
+    }
+    return "values";
+}
+
+std::size_t Axis::size() const {
+    if (kind == Kind::cases) return cases.size();
+    return params.empty() ? 0 : params.front().values.size();
+}
+
+void Axis::apply(std::size_t index, json& input) const {
+    if (kind == Kind::cases) {
+        deep_merge(input, cases[index]);
+        return;
+    }
+    for (const auto& param : params) param.path.assign(input, param.values[index]);
+}
+
+bool Axis::numeric_single_param() const {
+    if (kind == Kind::cases || kind == Kind::zip || kind == Kind::sample || params.size() != 1) return false;
+    for (const auto& v : params.front().values) {
+        if (!v.is_number()) return false;
+    }
+    return true;
+}
+
+RunPlan::RunPlan(json base, std::vector<Axis> axes) : base_(std::move(base)), axes_(std::move(axes)) {
+    strides_.assign(axes_.size(), 1);
+    run_count_ = 1;
+    for (std::size_t a = axes_.size(); a-- > 0;) {
+        strides_[a] = run_count_;
+        const std::uint64_t n = axes_[a].size();
+        if (n == 0) throw InputError(axes_[a].pointer, "empty axis (expected at least one value)");
+        if (run_count_ > std::numeric_limits<std::uint64_t>::max() / n) {
+            throw InputError("/axes", "the axes multiply to more than 2^64 runs");
+        }
+        run_count_ *= n;
+    }
+}
+
+std::vector<std::size_t> RunPlan::indices(std::uint64_t run_id) const {
+    std::vector<std::size_t> out(axes_.size());
+    for (std::size_t a = 0; a < axes_.size(); ++a) {
+        out[a] = static_cast<std::size_t>(run_id / strides_[a]);
+        run_id %= strides_[a];
+    }
+    return out;
+}
+
+json RunPlan::input(std::uint64_t run_id) const {
+    json in = base_;
+    const auto idx = indices(run_id);
+    for (std::size_t a = 0; a < axes_.size(); ++a) axes_[a].apply(idx[a], in);
+    return in;
+}
+
+json RunPlan::point(std::uint64_t run_id) const {
+    json p = json::object();
+    const auto idx = indices(run_id);
+    for (std::size_t a = 0; a < axes_.size(); ++a) {
+        const auto& axis = axes_[a];
+        if (axis.kind == Axis::Kind::cases) {
+            p[axis.case_column] = axis.cases[idx[a]];
+        } else {
+            for (const auto& param : axis.params) p[param.path.text()] = param.values[idx[a]];
+        }
+    }
+    return p;
+}
+
+std::uint64_t RunPlan::point_hash(std::uint64_t run_id) const { return fnv1a64(canonical_dump(point(run_id))); }
+
+}  // namespace sweep

@@ -1,0 +1,307 @@
+#include "h5.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+
+namespace sweep::h5 {
+
+Handle::Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
+    if (id < 0) throw OutputError("HDF5: " + what + " failed");
+}
+
+Handle::~Handle() {
+    if (id_ >= 0 && closer_) closer_(id_);  // destructors never throw
+}
+
+Handle::Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
+
+Handle& Handle::operator=(Handle&& other) noexcept {
+    if (this != &other) {
+        if (id_ >= 0 && closer_) closer_(id_);
+        id_ = other.id_;
+        closer_ = other.closer_;
+        other.id_ = -1;
+    }
+    return *this;
+}
+
+void Handle::close() {
+    if (id_ >= 0 && closer_) {
+        const hid_t id = id_;
+        id_ = -1;
+        if (closer_(id) < 0) throw OutputError("HDF5: closing an object failed");
+    }
+}
+
+void check(herr_t status, const std::string& what) {
+    if (status < 0) throw OutputError("HDF5: " + what + " failed");
+}
+
+void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+hid_t native(Type type) {
+    switch (type) {
+    case Type::f64: return H5T_NATIVE_DOUBLE;
+    case Type::i64: return H5T_NATIVE_INT64;
+    case Type::u64: return H5T_NATIVE_UINT64;
+    case Type::i8: return H5T_NATIVE_INT8;
+    case Type::str: break;
+    }
+    return -1;
+}
+
+Handle string_type() {
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    check(H5Tset_size(type.id(), H5T_VARIABLE), "string type size");
+    check(H5Tset_cset(type.id(), H5T_CSET_UTF8), "string type charset");
+    return type;
+}
+
+File File::create(const std::string& path) {
+    silence_errors();
+    File file;
+    file.path_ = path;
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
+    // HDF5 1.10 format: readable by every h5py in the field.
+    check(H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V18, H5F_LIBVER_V110), path + ": library version bounds");
+    file.handle_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), H5Fclose, "creating " + path);
+    return file;
+}
+
+File File::open_read(const std::string& path) {
+    silence_errors();
+    File file;
+    file.path_ = path;
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0) throw OutputError(path + ": cannot open as an HDF5 file (missing, unreadable or not HDF5)");
+    file.handle_ = Handle(id, H5Fclose, "opening " + path);
+    return file;
+}
+
+Handle create_group(hid_t parent, const std::string& name, const std::string& file) {
+    return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                  file + ": creating group " + name);
+}
+
+Handle open_group(hid_t parent, const std::string& name, const std::string& file) {
+    return Handle(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, file + ": opening group " + name);
+}
+
+bool exists(hid_t parent, const std::string& path) {
+    std::string prefix;
+    std::size_t start = 0;
+    while (start <= path.size()) {
+        const auto slash = path.find('/', start);
+        prefix = path.substr(0, slash);
+        if (!prefix.empty() && H5Lexists(parent, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+        if (slash == std::string::npos) break;
+        start = slash + 1;
+    }
+    return true;
+}
+
+std::vector<std::string> member_names(hid_t group, const std::string& file) {
+    H5G_info_t info;
+    check(H5Gget_info(group, &info), file + ": listing a group");
+    std::vector<std::string> names;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        const ssize_t size = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        if (size < 0) throw OutputError(file + ": reading a member name failed");
+        std::string name(static_cast<std::size_t>(size), '\0');
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
+        names.push_back(name);
+    }
+    return names;
+}
+
+void write_attr(hid_t object, const std::string& name, const std::string& value) {
+    Handle type = string_type();
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                "creating attribute " + name);
+    const char* text = value.c_str();
+    check(H5Awrite(attr.id(), type.id(), &text), "writing attribute " + name);
+}
+
+void write_attr(hid_t object, const std::string& name, double value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                "creating attribute " + name);
+    check(H5Awrite(attr.id(), H5T_NATIVE_DOUBLE, &value), "writing attribute " + name);
+}
+
+void write_attr(hid_t object, const std::string& name, std::int64_t value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle attr(H5Acreate2(object, name.c_str(), H5T_NATIVE_INT64, space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                "creating attribute " + name);
+    check(H5Awrite(attr.id(), H5T_NATIVE_INT64, &value), "writing attribute " + name);
+}
+
+std::string read_attr_string(hid_t object, const std::string& name) {
+    if (H5Aexists(object, name.c_str()) <= 0) return "";
+    Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "opening attribute " + name);
+    Handle file_type(H5Aget_type(attr.id()), H5Tclose, "attribute type");
+    if (H5Tget_class(file_type.id()) != H5T_STRING) return "";
+    if (H5Tis_variable_str(file_type.id()) > 0) {
+        Handle type = string_type();
+        char* text = nullptr;
+        check(H5Aread(attr.id(), type.id(), &text), "reading attribute " + name);
+        std::string value = text ? text : "";
+        H5free_memory(text);
+        return value;
+    }
+    const std::size_t size = H5Tget_size(file_type.id());
+    std::string value(size, '\0');
+    Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    H5Tset_size(type.id(), size);
+    check(H5Aread(attr.id(), type.id(), value.data()), "reading attribute " + name);
+    value.erase(std::find(value.begin(), value.end(), '\0'), value.end());
+    return value;
+}
+
+std::optional<double> read_attr_number(hid_t object, const std::string& name) {
+    if (H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
+    Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose, "opening attribute " + name);
+    Handle file_type(H5Aget_type(attr.id()), H5Tclose, "attribute type");
+    const auto cls = H5Tget_class(file_type.id());
+    if (cls != H5T_INTEGER && cls != H5T_FLOAT) return std::nullopt;
+    double value = 0;
+    check(H5Aread(attr.id(), H5T_NATIVE_DOUBLE, &value), "reading attribute " + name);
+    return value;
+}
+
+Handle create_column(hid_t parent, const std::string& name, Type type, std::uint64_t length, std::uint64_t chunk,
+                     const std::string& file) {
+    const bool unlimited = length == std::numeric_limits<std::uint64_t>::max();
+    hsize_t dims[1] = {unlimited ? 0 : length};
+    hsize_t maxdims[1] = {unlimited ? H5S_UNLIMITED : length};
+    Handle space(H5Screate_simple(1, dims, maxdims), H5Sclose, "dataspace");
+    Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset creation list");
+    hsize_t chunk_dims[1] = {std::max<hsize_t>(1, unlimited ? chunk : std::min<hsize_t>(chunk, std::max<hsize_t>(length, 1)))};
+    check(H5Pset_chunk(dcpl.id(), 1, chunk_dims), file + ": chunking " + name);
+    Handle string_handle;
+    hid_t type_id = native(type);
+    if (type == Type::str) {
+        string_handle = string_type();
+        type_id = string_handle.id();
+    } else {
+        check(H5Pset_shuffle(dcpl.id()), file + ": shuffle filter");
+        check(H5Pset_deflate(dcpl.id(), 4), file + ": deflate filter");
+        // Rows nobody wrote read back as NaN (outputs) or 2 = not run (status) via the caller's fill.
+        if (type == Type::f64) {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            check(H5Pset_fill_value(dcpl.id(), H5T_NATIVE_DOUBLE, &nan), file + ": fill value");
+        }
+    }
+    check(H5Pset_fill_time(dcpl.id(), H5D_FILL_TIME_IFSET), file + ": fill time");
+    return Handle(H5Dcreate2(parent, name.c_str(), type_id, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose,
+                  file + ": creating dataset " + name);
+}
+
+namespace {
+
+Handle select_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what) {
+    Handle space(H5Dget_space(dataset), H5Sclose, what + ": dataspace");
+    hsize_t start[1] = {first};
+    hsize_t n[1] = {count};
+    check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, start, nullptr, n, nullptr), what + ": selecting rows");
+    return space;
+}
+
+}  // namespace
+
+void write_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, const void* data, const std::string& what) {
+    if (count == 0) return;
+    Handle file_space = select_rows(dataset, first, count, what);
+    hsize_t n[1] = {count};
+    Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
+    check(H5Dwrite(dataset, native(type), memory_space.id(), file_space.id(), H5P_DEFAULT, data), what + ": writing rows");
+}
+
+void write_string_rows(hid_t dataset, std::uint64_t first, const std::vector<std::string>& values, const std::string& what) {
+    if (values.empty()) return;
+    std::vector<const char*> pointers;
+    pointers.reserve(values.size());
+    for (const auto& v : values) pointers.push_back(v.c_str());
+    Handle file_space = select_rows(dataset, first, values.size(), what);
+    hsize_t n[1] = {values.size()};
+    Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
+    Handle type = string_type();
+    check(H5Dwrite(dataset, type.id(), memory_space.id(), file_space.id(), H5P_DEFAULT, pointers.data()), what + ": writing strings");
+}
+
+void append(hid_t dataset, const std::vector<double>& values, std::uint64_t& length, const std::string& what) {
+    if (values.empty()) return;
+    hsize_t new_size[1] = {length + values.size()};
+    check(H5Dset_extent(dataset, new_size), what + ": extending");
+    write_rows(dataset, Type::f64, length, values.size(), values.data(), what);
+    length += values.size();
+}
+
+void write_string_dataset(hid_t parent, const std::string& name, const std::string& value, const std::string& file) {
+    Handle type = string_type();
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
+    Handle dataset(H5Dcreate2(parent, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+                   file + ": creating dataset " + name);
+    const char* text = value.c_str();
+    check(H5Dwrite(dataset.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), file + ": writing " + name);
+}
+
+std::uint64_t length(hid_t dataset) {
+    Handle space(H5Dget_space(dataset), H5Sclose, "dataspace");
+    const int rank = H5Sget_simple_extent_ndims(space.id());
+    if (rank <= 0) return 1;
+    std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+    H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+    hsize_t total = 1;
+    for (auto d : dims) total *= d;
+    return total;
+}
+
+std::vector<double> read_doubles(hid_t dataset, const std::string& what) {
+    std::vector<double> values(length(dataset));
+    if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what + ": reading");
+    return values;
+}
+
+std::vector<std::int64_t> read_int64(hid_t dataset, const std::string& what) {
+    std::vector<std::int64_t> values(length(dataset));
+    if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what + ": reading");
+    return values;
+}
+
+bool is_string(hid_t dataset) {
+    Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
+    return H5Tget_class(type.id()) == H5T_STRING;
+}
+
+std::vector<std::string> read_strings(hid_t dataset, const std::string& what) {
+    Handle file_type(H5Dget_type(dataset), H5Tclose, what + ": type");
+    if (H5Tget_class(file_type.id()) != H5T_STRING) throw OutputError(what + ": not a string dataset");
+    const std::size_t n = length(dataset);
+    std::vector<std::string> out;
+    out.reserve(n);
+    if (H5Tis_variable_str(file_type.id()) > 0) {
+        std::vector<char*> pointers(n, nullptr);
+        Handle type = string_type();
+        if (n) check(H5Dread(dataset, type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), what + ": reading");
+        for (auto* p : pointers) out.emplace_back(p ? p : "");
+        Handle space(H5Dget_space(dataset), H5Sclose, what + ": space");
+        if (n) H5Dvlen_reclaim(type.id(), space.id(), H5P_DEFAULT, pointers.data());
+    } else {
+        const std::size_t size = H5Tget_size(file_type.id());
+        std::vector<char> buffer(n * size);
+        Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+        H5Tset_size(type.id(), size);
+        if (n) check(H5Dread(dataset, type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), what + ": reading");
+        for (std::size_t i = 0; i < n; ++i) {
+            std::string s(buffer.data() + i * size, size);
+            s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
+            out.push_back(s);
+        }
+    }
+    return out;
+}
+
+}  // namespace sweep::h5

@@ -1,0 +1,83 @@
+// Small RAII layer over the HDF5 C API. Every hid_t lives in a Handle that closes it with the right
+// H5?close; every failing call becomes an OutputError naming the file and the object.
+// Only one thread may use these at a time (the HDF5 library is built without thread safety).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <hdf5.h>
+
+#include "sweep/error.hpp"
+
+namespace sweep::h5 {
+
+class Handle {
+public:
+    using Closer = herr_t (*)(hid_t);
+    Handle() = default;
+    Handle(hid_t id, Closer closer, const std::string& what);  // throws when id < 0
+    ~Handle();
+    Handle(Handle&& other) noexcept;
+    Handle& operator=(Handle&& other) noexcept;
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+
+    hid_t id() const noexcept { return id_; }
+    explicit operator bool() const noexcept { return id_ >= 0; }
+    void close();  // may throw
+
+private:
+    hid_t id_ = -1;
+    Closer closer_ = nullptr;
+};
+
+void check(herr_t status, const std::string& what);
+void silence_errors();  // no HDF5 error stack on stderr: we throw instead
+
+enum class Type { f64, i64, u64, i8, str };
+hid_t native(Type type);  // H5T_NATIVE_* (a string type is made per use)
+Handle string_type();     // variable-length UTF-8 string
+
+class File {
+public:
+    static File create(const std::string& path);     // truncates
+    static File open_read(const std::string& path);
+    const std::string& path() const noexcept { return path_; }
+    hid_t id() const noexcept { return handle_.id(); }
+    void close() { handle_.close(); }
+
+private:
+    std::string path_;
+    Handle handle_;
+};
+
+Handle create_group(hid_t parent, const std::string& name, const std::string& file);
+Handle open_group(hid_t parent, const std::string& name, const std::string& file);
+bool exists(hid_t parent, const std::string& path);
+std::vector<std::string> member_names(hid_t group, const std::string& file);
+
+void write_attr(hid_t object, const std::string& name, const std::string& value);
+void write_attr(hid_t object, const std::string& name, double value);
+void write_attr(hid_t object, const std::string& name, std::int64_t value);
+std::string read_attr_string(hid_t object, const std::string& name);  // "" when missing
+std::optional<double> read_attr_number(hid_t object, const std::string& name);
+
+// 1-D chunked, shuffled, deflated dataset of fixed length (or unlimited when length is SIZE_MAX).
+Handle create_column(hid_t parent, const std::string& name, Type type, std::uint64_t length, std::uint64_t chunk,
+                     const std::string& file);
+void write_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, const void* data,
+                const std::string& what);
+void write_string_rows(hid_t dataset, std::uint64_t first, const std::vector<std::string>& values, const std::string& what);
+void append(hid_t dataset, const std::vector<double>& values, std::uint64_t& length, const std::string& what);
+void write_string_dataset(hid_t parent, const std::string& name, const std::string& value, const std::string& file);
+
+std::uint64_t length(hid_t dataset);
+std::vector<double> read_doubles(hid_t dataset, const std::string& what);  // any numeric type, converted
+std::vector<std::int64_t> read_int64(hid_t dataset, const std::string& what);
+std::vector<std::string> read_strings(hid_t dataset, const std::string& what);  // vlen string 1-D or scalar
+bool is_string(hid_t dataset);
+
+}  // namespace sweep::h5

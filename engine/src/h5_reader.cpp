@@ -1,0 +1,184 @@
+// Reading results files back: summaries for `sweep info`, numeric tables for model commands,
+// flat CSV for `sweep export`.
+#include <cstdio>
+#include <map>
+#include <ostream>
+
+#include "h5.hpp"
+#include "sweep/results.hpp"
+
+namespace sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Opened {
+    h5::File file;
+    h5::Handle runs;
+};
+
+Opened open_results(const fs::path& path) {
+    Opened o;
+    o.file = h5::File::open_read(path.string());
+    if (h5::read_attr_string(o.file.id(), "format") != "sweep-results") {
+        throw OutputError(path.string() + ": not a sweep results file (no format = \"sweep-results\" attribute on /)");
+    }
+    if (!h5::exists(o.file.id(), "runs")) throw OutputError(path.string() + ": /runs is missing");
+    o.runs = h5::open_group(o.file.id(), "runs", path.string());
+    return o;
+}
+
+h5::Handle open_dataset(hid_t parent, const std::string& name, const std::string& what) {
+    return h5::Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "opening " + what);
+}
+
+json read_attrs(hid_t object) {
+    json out = json::object();
+    H5O_info_t info;
+    if (H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS) < 0) return out;
+    for (hsize_t i = 0; i < info.num_attrs; ++i) {
+        const ssize_t size = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        if (size < 0) continue;
+        std::string name(static_cast<std::size_t>(size), '\0');
+        H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
+        if (auto number = h5::read_attr_number(object, name)) {
+            const double v = *number;
+            if (v == static_cast<double>(static_cast<std::int64_t>(v))) out[name] = static_cast<std::int64_t>(v);
+            else out[name] = v;
+        } else {
+            out[name] = h5::read_attr_string(object, name);
+        }
+    }
+    return out;
+}
+
+std::string format_double(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+std::string csv_escape(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
+ResultsSummary read_summary(const fs::path& path) {
+    auto o = open_results(path);
+    ResultsSummary s;
+    s.path = path.string();
+    s.format = h5::read_attr_string(o.file.id(), "format");
+    s.format_version = static_cast<std::int64_t>(h5::read_attr_number(o.file.id(), "format_version").value_or(0));
+    {
+        h5::Handle study = h5::open_group(o.file.id(), "study", path.string());
+        h5::Handle text = open_dataset(study.id(), "json", path.string() + ": /study/json");
+        const auto strings = h5::read_strings(text.id(), path.string() + ": /study/json");
+        s.study = json::parse(strings.empty() ? "{}" : strings.front());
+        s.study_sha256 = h5::read_attr_string(study.id(), "sha256");
+        s.model = h5::read_attr_string(study.id(), "model");
+        s.model_version = h5::read_attr_string(study.id(), "model_version");
+        s.run_count = static_cast<std::uint64_t>(h5::read_attr_number(study.id(), "run_count").value_or(0));
+    }
+    if (h5::exists(o.file.id(), "provenance")) {
+        h5::Handle prov = h5::open_group(o.file.id(), "provenance", path.string());
+        s.provenance = read_attrs(prov.id());
+    }
+    for (const auto& name : h5::member_names(o.runs.id(), path.string())) {
+        h5::Handle d = open_dataset(o.runs.id(), name, path.string() + ": /runs/" + name);
+        s.columns.push_back({name, h5::read_attr_string(d.id(), "units"), h5::read_attr_string(d.id(), "role"),
+                             h5::read_attr_string(d.id(), "description"), h5::is_string(d.id())});
+        if (name == "status") {
+            for (auto v : h5::read_int64(d.id(), path.string() + ": /runs/status")) {
+                if (v == 0) ++s.ok;
+                else if (v == 1) ++s.failed;
+                else ++s.not_run;
+            }
+            s.rows = s.ok + s.failed + s.not_run;
+        }
+    }
+    return s;
+}
+
+ResultsTable read_table(const fs::path& path) {
+    const auto summary = read_summary(path);
+    auto o = open_results(path);
+    ResultsTable t;
+    t.study = summary.study;
+    t.model = summary.model;
+    for (const auto& c : summary.columns) {
+        h5::Handle d = open_dataset(o.runs.id(), c.name, path.string() + ": /runs/" + c.name);
+        if (c.name == "run_id") t.run_id = h5::read_int64(d.id(), path.string() + ": /runs/run_id");
+        if (c.name == "status") {
+            for (auto v : h5::read_int64(d.id(), path.string() + ": /runs/status")) t.status.push_back(static_cast<int>(v));
+        }
+        if (c.is_string) continue;
+        t.columns.push_back(c.name);
+        t.units.push_back(c.units);
+        t.data.push_back(h5::read_doubles(d.id(), path.string() + ": /runs/" + c.name));
+    }
+    t.failure_message.assign(t.run_id.size(), "");
+    if (h5::exists(o.file.id(), "failures/run_id")) {
+        h5::Handle ids = open_dataset(o.file.id(), "failures/run_id", path.string() + ": /failures/run_id");
+        h5::Handle messages = open_dataset(o.file.id(), "failures/message", path.string() + ": /failures/message");
+        const auto id = h5::read_int64(ids.id(), path.string() + ": /failures/run_id");
+        const auto message = h5::read_strings(messages.id(), path.string() + ": /failures/message");
+        std::map<std::int64_t, std::size_t> row_of;
+        for (std::size_t r = 0; r < t.run_id.size(); ++r) row_of[t.run_id[r]] = r;
+        for (std::size_t i = 0; i < id.size() && i < message.size(); ++i) {
+            auto it = row_of.find(id[i]);
+            if (it != row_of.end()) t.failure_message[it->second] = message[i];
+        }
+    }
+    return t;
+}
+
+void export_csv(const fs::path& path, std::ostream& out, const std::vector<std::string>& wanted) {
+    const auto summary = read_summary(path);
+    auto o = open_results(path);
+    std::vector<const ColumnInfo*> chosen;
+    if (wanted.empty()) {
+        for (const auto& c : summary.columns) chosen.push_back(&c);
+    } else {
+        for (const auto& name : wanted) {
+            const ColumnInfo* found = nullptr;
+            for (const auto& c : summary.columns) if (c.name == name) found = &c;
+            if (!found) throw InputError("--columns", "no column \"" + name + "\" in " + path.string());
+            chosen.push_back(found);
+        }
+    }
+    // Columns are read whole; the run_id order of /runs is kept.
+    std::vector<std::vector<std::string>> text;
+    std::uint64_t rows = 0;
+    for (const auto* c : chosen) {
+        h5::Handle d = open_dataset(o.runs.id(), c->name, path.string() + ": /runs/" + c->name);
+        std::vector<std::string> cells;
+        if (c->is_string) {
+            cells = h5::read_strings(d.id(), path.string());
+        } else if (c->name == "run_id" || c->name == "status" || c->name == "point_hash") {
+            {
+                std::vector<std::uint64_t> raw(h5::length(d.id()));
+                if (!raw.empty()) h5::check(H5Dread(d.id(), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data()), "reading");
+                for (auto v : raw) cells.push_back(std::to_string(v));
+            }
+        } else {
+            for (double v : h5::read_doubles(d.id(), path.string())) cells.push_back(format_double(v));
+        }
+        rows = std::max<std::uint64_t>(rows, cells.size());
+        text.push_back(std::move(cells));
+    }
+    for (std::size_t c = 0; c < chosen.size(); ++c) out << (c ? "," : "") << csv_escape(chosen[c]->name);
+    out << '\n';
+    for (std::uint64_t r = 0; r < rows; ++r) {
+        for (std::size_t c = 0; c < chosen.size(); ++c) out << (c ? "," : "") << (r < text[c].size() ? csv_escape(text[c][r]) : "");
+        out << '\n';
+    }
+}
+
+}  // namespace sweep

@@ -1,0 +1,283 @@
+// Study file parsing: JSON syntax (with line and column), $ref inlining, the study's structure.
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "sweep/error.hpp"
+#include "sweep/hash.hpp"
+#include "sweep/input.hpp"
+#include "sweep/study.hpp"
+
+namespace sweep {
+namespace fs = std::filesystem;
+
+std::string canonical_dump(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::strict); }
+
+namespace {
+
+constexpr std::size_t max_ref_depth = 16;
+constexpr std::uint64_t max_axis_values = 100'000'000;
+
+std::string read_text(const fs::path& file, const fs::path& cited_by, const std::string& pointer) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        if (cited_by.empty()) throw FileInputError(file.string(), "", "cannot open the file (does it exist?)");
+        throw FileInputError(cited_by.string(), pointer, "$ref file \"" + file.string() + "\" cannot be opened (does it exist?)");
+    }
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+json parse_text(const std::string& text, const fs::path& file) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        // nlohmann reports a byte offset; users want line and column.
+        std::size_t line = 1, column = 1;
+        const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+        for (std::size_t i = 0; i < end; ++i) {
+            if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
+        }
+        std::string what = e.what();
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error while parsing ..."
+        const auto colon = what.find(": ", what.find("parse error"));
+        std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+        throw FileInputError(file.string(), "line " + std::to_string(line) + ", column " + std::to_string(column),
+                             "invalid JSON: " + detail);
+    }
+}
+
+// Replaces every {"$ref": "file.json", ...overrides} by the referenced document (overrides merged on top).
+void inline_refs(json& node, const fs::path& file, const std::string& pointer, std::vector<fs::path>& chain,
+                 std::vector<RefOrigin>& origins) {
+    if (node.is_object()) {
+        auto ref = node.find("$ref");
+        if (ref != node.end()) {
+            if (!ref->is_string()) {
+                throw FileInputError(file.string(), pointer + "/$ref", "expected a string (a path relative to this file)");
+            }
+            const fs::path target = fs::weakly_canonical(file.parent_path() / ref->get<std::string>());
+            for (const auto& seen : chain) {
+                if (seen == target) {
+                    throw FileInputError(file.string(), pointer + "/$ref", "$ref cycle through \"" + target.string() + "\"");
+                }
+            }
+            if (chain.size() >= max_ref_depth) {
+                throw FileInputError(file.string(), pointer + "/$ref", "$ref nested deeper than " + std::to_string(max_ref_depth));
+            }
+            json patch = node;
+            patch.erase("$ref");
+            json content = parse_text(read_text(target, file, pointer + "/$ref"), target);
+            chain.push_back(target);
+            origins.push_back({pointer, target});
+            inline_refs(content, target, "", chain, origins);
+            chain.pop_back();
+            deep_merge(content, patch);
+            node = std::move(content);
+            // overrides may themselves hold $refs relative to the citing file
+            if (node.is_object() || node.is_array()) {
+                for (auto& [key, value] : node.items()) {
+                    if (patch.contains(key)) inline_refs(value, file, pointer + "/" + escape_pointer_token(key), chain, origins);
+                }
+            }
+            return;
+        }
+        for (auto& [key, value] : node.items()) {
+            inline_refs(value, file, pointer + "/" + escape_pointer_token(key), chain, origins);
+        }
+    } else if (node.is_array()) {
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            inline_refs(node[i], file, pointer + "/" + std::to_string(i), chain, origins);
+        }
+    }
+}
+
+double required_number(const InputView& view, std::string_view key) { return view.number(key); }
+
+std::vector<json> range_values(const InputView& range) {
+    range.only({"start", "stop", "step"});
+    const double start = required_number(range, "start");
+    const double stop = required_number(range, "stop");
+    const double step = range.number("step", Range{.min = std::nullopt, .max = std::nullopt});
+    if (step == 0.0 || (stop - start) * step < 0.0) {
+        range.fail("step", "step " + json(step).dump() + " never reaches stop from start (expected a non-zero step with the sign of stop - start)");
+    }
+    // Inclusive of stop when it lands on the grid (to 1e-9 of a step): 2..14 step 1 gives 13 values.
+    const double span = (stop - start) / step;
+    const double count = std::floor(span + 1e-9) + 1.0;
+    if (count > static_cast<double>(max_axis_values)) range.fail("step", "the range has more than 1e8 values");
+    std::vector<json> values;
+    values.reserve(static_cast<std::size_t>(count));
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) values.emplace_back(start + static_cast<double>(k) * step);
+    return values;
+}
+
+std::vector<json> linspace_values(const InputView& spec) {
+    spec.only({"start", "stop", "num"});
+    const double start = required_number(spec, "start");
+    const double stop = required_number(spec, "stop");
+    const auto num = spec.integer("num", Range{.min = 1, .max = static_cast<double>(max_axis_values)});
+    std::vector<json> values;
+    values.reserve(static_cast<std::size_t>(num));
+    for (long long k = 0; k < num; ++k) {
+        const double t = num == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(num - 1);
+        values.emplace_back(k == num - 1 ? stop : start + t * (stop - start));
+    }
+    return values;
+}
+
+std::vector<json> nonempty_array(const InputView& view, std::string_view key) {
+    const auto& v = view.json()[std::string(key)];
+    if (!v.is_array() || v.empty()) {
+        view.fail(key, "expected a non-empty array" + (v.is_array() ? std::string() : ", got " + json_type_name(v)));
+    }
+    return std::vector<json>(v.begin(), v.end());
+}
+
+Axis parse_axis(const InputView& view, std::size_t index) {
+    Axis axis;
+    axis.pointer = view.pointer();
+    if (!view.json().is_object()) view.fail("expected an axis object ({\"param\", \"values\"|\"range\"|\"linspace\"}, {\"zip\"}, {\"cases\"} or {\"sample\"})");
+    const auto& j = view.json();
+    if (j.contains("param")) {
+        view.only({"param", "values", "range", "linspace"});
+        const auto path = ParamPath::parse(view.string("param"), view.pointer_to("param"));
+        const int kinds = int(j.contains("values")) + int(j.contains("range")) + int(j.contains("linspace"));
+        if (kinds != 1) view.fail("expected exactly one of \"values\", \"range\", \"linspace\" with \"param\"");
+        if (j.contains("values")) {
+            axis.kind = Axis::Kind::values;
+            axis.params.push_back({path, nonempty_array(view, "values")});
+        } else if (j.contains("range")) {
+            axis.kind = Axis::Kind::range;
+            axis.params.push_back({path, range_values(view.object("range"))});
+        } else {
+            axis.kind = Axis::Kind::linspace;
+            axis.params.push_back({path, linspace_values(view.object("linspace"))});
+        }
+    } else if (j.contains("zip")) {
+        view.only({"zip"});
+        axis.kind = Axis::Kind::zip;
+        const auto zip = view.object("zip");
+        if (zip.json().empty()) view.fail("zip", "expected an object of at least one \"param\": [values] pair");
+        std::string first_name;
+        for (const auto& [name, unused] : zip.json().items()) {
+            auto values = nonempty_array(zip, name);
+            if (!axis.params.empty() && values.size() != axis.params.front().values.size()) {
+                zip.fail(name, "zip arrays differ in length (\"" + first_name + "\" has " +
+                                   std::to_string(axis.params.front().values.size()) + " values, \"" + name + "\" has " +
+                                   std::to_string(values.size()) + "; expected equal lengths)");
+            }
+            if (axis.params.empty()) first_name = name;
+            axis.params.push_back({ParamPath::parse(name, zip.pointer_to(name)), std::move(values)});
+        }
+    } else if (j.contains("cases")) {
+        view.only({"cases", "name", "labels"});
+        axis.kind = Axis::Kind::cases;
+        axis.cases = nonempty_array(view, "cases");
+        for (std::size_t i = 0; i < axis.cases.size(); ++i) {
+            if (!axis.cases[i].is_object()) {
+                throw InputError(view.pointer_to("cases") + "/" + std::to_string(i),
+                                 "expected an object (a partial model input), got " + json_type_name(axis.cases[i]));
+            }
+        }
+        axis.case_column = view.string_or("name", index == 0 ? "case" : "case_" + std::to_string(index));
+        if (view.has("labels")) {
+            const auto labels = view.array("labels");
+            if (labels.size() != axis.cases.size()) {
+                view.fail("labels", "expected one label per case (" + std::to_string(axis.cases.size()) + "), got " +
+                                        std::to_string(labels.size()));
+            }
+            for (const auto& label : labels) {
+                if (!label.json().is_string()) label.fail("expected a string, got " + json_type_name(label.json()));
+                axis.case_labels.push_back(label.json().get<std::string>());
+            }
+        }
+    } else if (j.contains("sample")) {
+        view.fail("sample", "the \"sample\" axis kind is not supported yet (expected values, range, linspace, zip or cases)");
+    } else {
+        std::vector<std::string> keys;
+        for (const auto& [key, unused] : j.items()) keys.push_back(key);
+        std::string hint;
+        for (const auto& key : keys) {
+            if (auto guess = did_you_mean(key, {"param", "zip", "cases", "sample"})) hint = " (did you mean \"" + *guess + "\"?)";
+        }
+        view.fail("expected \"param\", \"zip\", \"cases\" or \"sample\"" + hint);
+    }
+    return axis;
+}
+
+}  // namespace
+
+std::pair<fs::path, std::string> Study::locate(const std::string& pointer) const {
+    const RefOrigin* best = nullptr;
+    for (const auto& origin : refs) {
+        const bool under = pointer.rfind(origin.pointer, 0) == 0 &&
+                           (pointer.size() == origin.pointer.size() || pointer[origin.pointer.size()] == '/');
+        if (under && (!best || origin.pointer.size() > best->pointer.size())) best = &origin;
+    }
+    if (!best) return {file, pointer};
+    return {best->file, pointer.substr(best->pointer.size())};
+}
+
+Study parse_study(const std::string& text, const fs::path& file) {
+    Study study;
+    study.file = file;
+    study.source_text = text;
+    study.document = parse_text(text, file);
+    if (!study.document.is_object()) {
+        throw FileInputError(file.string(), "", "expected a study object at the top level, got " + json_type_name(study.document));
+    }
+    std::vector<fs::path> chain{fs::weakly_canonical(file)};
+    inline_refs(study.document, file, "", chain, study.refs);
+    study.sha256 = sha256_hex(canonical_dump(study.document));
+
+    try {
+        const InputView top(study.document, "");
+        top.only({"name", "model", "description", "base", "axes", "outputs", "output", "time_budget_s", "limits"});
+        study.model = top.string("model");
+        study.name = top.string_or("name", file.stem().string());
+        study.description = top.string_or("description", "");
+        if (top.has("base")) study.base = top.object("base").json();
+        if (top.has("outputs")) {
+            const auto outputs = top.object("outputs");
+            outputs.only({"series"});
+            study.want_series = outputs.boolean_or("series", false);
+        }
+        if (top.has("output")) study.output = top.string("output");
+        if (top.has("time_budget_s")) study.time_budget_s = top.number("time_budget_s", Range{.min = 0.0, .min_exclusive = true});
+        if (top.has("limits")) {
+            const auto limits = top.object("limits");
+            limits.only({"max_runs"});
+            study.max_runs = static_cast<std::uint64_t>(limits.integer_or("max_runs", 10'000'000, Range{.min = 1}));
+        }
+        if (top.has("axes")) {
+            const auto axes = top.array("axes");
+            std::map<std::string, std::string> swept;  // param -> pointer of the axis sweeping it
+            for (std::size_t i = 0; i < axes.size(); ++i) {
+                Axis axis = parse_axis(axes[i], i);
+                for (const auto& param : axis.params) {
+                    auto [it, inserted] = swept.emplace(param.path.text(), axis.pointer);
+                    if (!inserted) {
+                        throw InputError(axis.pointer, "parameter \"" + param.path.text() + "\" is already swept by " + it->second +
+                                                           " (expected each parameter on one axis; use zip to vary two together)");
+                    }
+                }
+                if (axis.kind == Axis::Kind::cases && !swept.emplace(axis.case_column, axis.pointer).second) {
+                    throw InputError(axis.pointer + "/name", "column name \"" + axis.case_column + "\" is already used");
+                }
+                study.axes.push_back(std::move(axis));
+            }
+        }
+    } catch (const InputError& e) {
+        auto [where, pointer] = study.locate(e.pointer());
+        throw FileInputError(where.string(), pointer, e.message());
+    }
+    return study;
+}
+
+Study load_study(const fs::path& file) { return parse_study(read_text(file, {}, ""), file); }
+
+}  // namespace sweep

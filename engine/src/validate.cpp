@@ -1,0 +1,251 @@
+#include "sweep/validate.hpp"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "sweep/error.hpp"
+#include "sweep/input.hpp"
+
+namespace sweep {
+namespace {
+
+std::string type_name(ValueType type) {
+    switch (type) {
+    case ValueType::number: return "a number";
+    case ValueType::integer: return "an integer";
+    case ValueType::boolean: return "a boolean";
+    case ValueType::string: return "a string";
+    case ValueType::object: return "an object";
+    case ValueType::array: return "an array";
+    case ValueType::any: return "any value";
+    }
+    return "any value";
+}
+
+std::string number_text(double v) { return json(v).dump(); }
+
+// Index of the declarations by pattern, and which patterns have declared children.
+class Declarations {
+public:
+    explicit Declarations(const Model& model) {
+        for (const auto& decl : model.parameters()) {
+            by_pattern_[decl.path] = &decl;
+            names_.push_back(decl.path);
+        }
+    }
+
+    const ParameterDecl* exact(const std::string& pattern) const {
+        auto it = by_pattern_.find(pattern);
+        return it == by_pattern_.end() ? nullptr : it->second;
+    }
+    bool has_children(const std::string& pattern) const {
+        for (const auto& name : names_) {
+            if (name.size() > pattern.size() && name.rfind(pattern, 0) == 0 &&
+                (name[pattern.size()] == '.' || name[pattern.size()] == '[')) return true;
+        }
+        return false;
+    }
+    // An open container (object/array/any without declared children) at or above `pattern`.
+    const ParameterDecl* open_ancestor(const std::string& pattern) const {
+        for (std::size_t cut = pattern.size(); cut > 0; --cut) {
+            if (cut < pattern.size() && pattern[cut] != '.' && pattern[cut] != '[') continue;
+            const auto* decl = exact(pattern.substr(0, cut));
+            if (decl && is_container(*decl) && !has_children(decl->path)) return decl;
+        }
+        return nullptr;
+    }
+    std::string unknown_message(const std::string& path, const std::string& pattern) const {
+        std::string message = "unknown parameter \"" + path + "\"";
+        if (auto guess = did_you_mean(pattern, names_)) message += " (did you mean \"" + *guess + "\"?)";
+        else message += " (see `sweep models <model>` for the parameters)";
+        return message;
+    }
+    static bool is_container(const ParameterDecl& decl) {
+        return decl.type == ValueType::object || decl.type == ValueType::array || decl.type == ValueType::any;
+    }
+
+private:
+    std::map<std::string, const ParameterDecl*> by_pattern_;
+    std::vector<std::string> names_;
+};
+
+void check_value(const ParameterDecl& decl, const json& value, const std::string& pointer) {
+    auto wrong = [&](const std::string& got) {
+        throw InputError(pointer, "expected " + type_name(decl.type) + " for \"" + decl.path + "\", got " + got);
+    };
+    switch (decl.type) {
+    case ValueType::number:
+    case ValueType::integer: {
+        if (!value.is_number()) wrong(json_type_name(value));
+        const double v = value.get<double>();
+        if (decl.type == ValueType::integer && std::floor(v) != v) wrong(number_text(v));
+        Range range{decl.minimum, decl.maximum};
+        if (!range.contains(v)) {
+            throw InputError(pointer, "value " + number_text(v) + " out of range for \"" + decl.path + "\" (expected " +
+                                          type_name(decl.type) + " " + range.describe() +
+                                          (decl.unit.empty() || decl.unit == "1" ? "" : " " + decl.unit) + ")");
+        }
+        break;
+    }
+    case ValueType::boolean: if (!value.is_boolean()) wrong(json_type_name(value)); break;
+    case ValueType::string:
+        if (!value.is_string()) wrong(json_type_name(value));
+        if (!decl.choices.empty()) {
+            const auto s = value.get<std::string>();
+            bool found = false;
+            std::string list;
+            for (const auto& c : decl.choices) {
+                found = found || c == s;
+                list += (list.empty() ? "\"" : ", \"") + c + "\"";
+            }
+            if (!found) throw InputError(pointer, "unknown value \"" + s + "\" for \"" + decl.path + "\" (expected one of " + list + ")");
+        }
+        break;
+    case ValueType::object: if (!value.is_object()) wrong(json_type_name(value)); break;
+    case ValueType::array: if (!value.is_array()) wrong(json_type_name(value)); break;
+    case ValueType::any: break;
+    }
+}
+
+// Walks a (partial) model input whose root sits at `pattern`, checking every leaf.
+void walk(const Declarations& decls, const json& node, const std::string& pattern, const std::string& display,
+          const std::string& pointer) {
+    if (!pattern.empty()) {
+        if (const auto* decl = decls.exact(pattern)) {
+            if (!node.is_null()) check_value(*decl, node, pointer);
+            if (Declarations::is_container(*decl) && !decls.has_children(pattern)) return;
+        } else if (!decls.has_children(pattern)) {
+            if (decls.open_ancestor(pattern)) return;
+            throw InputError(pointer, decls.unknown_message(display, pattern));
+        }
+    }
+    if (node.is_object()) {
+        for (const auto& [key, value] : node.items()) {
+            const std::string sep = pattern.empty() ? "" : ".";
+            walk(decls, value, pattern + sep + key, display + sep + key, pointer + "/" + escape_pointer_token(key));
+        }
+    } else if (node.is_array()) {
+        for (std::size_t i = 0; i < node.size(); ++i) {
+            walk(decls, node[i], pattern + "[]", display + "[" + std::to_string(i) + "]", pointer + "/" + std::to_string(i));
+        }
+    }
+}
+
+// Where in the study a model-check error about `input_pointer` points, when `axis` was varied to `k`.
+std::string rebase(const std::string& input_pointer, const Axis* axis, std::size_t k) {
+    if (axis) {
+        if (axis->kind == Axis::Kind::cases) {
+            const auto& c = axis->cases[k];
+            if (!input_pointer.empty() && c.contains(json::json_pointer(input_pointer))) {
+                return axis->pointer + "/cases/" + std::to_string(k) + input_pointer;
+            }
+        } else {
+            for (const auto& param : axis->params) {
+                const auto p = param.path.pointer();
+                if (input_pointer.rfind(p, 0) == 0 && (input_pointer.size() == p.size() || input_pointer[p.size()] == '/')) {
+                    const std::string where = axis->kind == Axis::Kind::zip
+                                                  ? axis->pointer + "/zip/" + escape_pointer_token(param.path.text())
+                                                  : axis->pointer + "/values";
+                    return where + "/" + std::to_string(k) + input_pointer.substr(p.size());
+                }
+            }
+        }
+    }
+    return "/base" + input_pointer;
+}
+
+}  // namespace
+
+std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& registry) {
+    if (auto model = registry.find(study.model)) return model;
+    std::vector<std::string> names;
+    std::string list;
+    for (const auto& m : registry.models()) {
+        names.emplace_back(m->name());
+        list += (list.empty() ? "" : ", ") + std::string(m->name());
+    }
+    std::string message = "unknown model \"" + study.model + "\"";
+    if (auto guess = did_you_mean(study.model, names)) message += " (did you mean \"" + *guess + "\"?)";
+    message += " (expected one of: " + list + ")";
+    throw FileInputError(study.file.string(), "/model", message);
+}
+
+const ParameterDecl* find_declaration(const Model& model, const ParamPath& path) {
+    const Declarations decls(model);
+    const auto pattern = path.pattern();
+    if (const auto* d = decls.exact(pattern)) return d;
+    return decls.open_ancestor(pattern);
+}
+
+RunPlan validate_study(const Study& study, const Model& model, const ValidateOptions& options) {
+    const Declarations decls(model);
+    try {
+        RunPlan plan(study.base, study.axes);
+        if (plan.run_count() > study.max_runs && !options.force) {
+            throw InputError("/axes", "the study expands to " + std::to_string(plan.run_count()) + " runs, more than the limit of " +
+                                          std::to_string(study.max_runs) + " (raise \"limits\": {\"max_runs\": N} or pass --force)");
+        }
+        walk(decls, study.base, "", "", "/base");
+        for (const auto& axis : study.axes) {
+            if (axis.kind == Axis::Kind::cases) {
+                for (std::size_t k = 0; k < axis.cases.size(); ++k) {
+                    walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k));
+                }
+                continue;
+            }
+            for (const auto& param : axis.params) {
+                const auto pattern = param.path.pattern();
+                const bool known = decls.exact(pattern) || decls.has_children(pattern) || decls.open_ancestor(pattern);
+                const std::string where = axis.kind == Axis::Kind::zip
+                                              ? axis.pointer + "/zip/" + escape_pointer_token(param.path.text())
+                                              : axis.pointer + "/param";
+                if (!known) throw InputError(where, decls.unknown_message(param.path.text(), pattern));
+                const std::string values_at = axis.kind == Axis::Kind::zip ? where : axis.pointer + "/values";
+                for (std::size_t k = 0; k < param.values.size(); ++k) {
+                    walk(decls, param.values[k], pattern, param.path.text(), values_at + "/" + std::to_string(k));
+                }
+            }
+        }
+
+        // The model's own rules: the first run, then each axis value in turn.
+        auto assign_checked = [&](const Axis& axis, std::size_t k, json& input) {
+            try {
+                axis.apply(k, input);
+            } catch (const std::out_of_range& e) {
+                throw InputError(axis.pointer, std::string("cannot set ") + e.what());
+            }
+        };
+        auto model_check = [&](const json& input, const Axis* axis, std::size_t k) {
+            try {
+                model.check(input);
+            } catch (const InputError& e) {
+                if (axis) throw InputError(rebase(e.pointer(), axis, k), e.message());
+                for (const auto& any_axis : study.axes) {  // run 0: every axis sits at its first value
+                    auto where = rebase(e.pointer(), &any_axis, 0);
+                    if (where.rfind("/base", 0) != 0) throw InputError(where, e.message());
+                }
+                throw InputError("/base" + e.pointer(), e.message());
+            }
+        };
+        json first = study.base;
+        for (const auto& axis : study.axes) assign_checked(axis, 0, first);
+        model_check(first, nullptr, 0);
+        const auto first_indices = plan.indices(0);
+        for (std::size_t a = 0; a < study.axes.size(); ++a) {
+            const auto& axis = study.axes[a];
+            const std::size_t n = std::min(axis.size(), options.max_checked_values_per_axis);
+            for (std::size_t k = 1; k < n; ++k) {
+                json input = study.base;
+                for (std::size_t b = 0; b < study.axes.size(); ++b) assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
+                model_check(input, &axis, k);
+            }
+        }
+        return plan;
+    } catch (const InputError& e) {
+        auto [where, pointer] = study.locate(e.pointer());
+        throw FileInputError(where.string(), pointer, e.message());
+    }
+}
+
+}  // namespace sweep

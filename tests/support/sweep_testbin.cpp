@@ -1,0 +1,11 @@
+// The sweep CLI with the test-only oscillator model added: CLI tests of engine behaviour use it.
+#include "cli.hpp"
+#include "models/register_all.hpp"
+#include "oscillator_model.hpp"
+
+int main(int argc, char** argv) {
+    auto models = sweep::models::all_models();
+    models.push_back(sweep::testing::make_oscillator_model());
+    const sweep::Registry registry(std::move(models));
+    return sweep::cli::sweep_main(argc, argv, registry);
+}
