@@ -1,0 +1,156 @@
+#include "models/train/declarations.hpp"
+
+#include <string>
+
+#include "models/train/car_fields.hpp"
+#include "models/train/input.hpp"
+
+namespace sweep::models::train {
+namespace {
+
+ParameterDecl number(std::string path, std::string unit, json fallback, std::optional<double> min,
+                     std::optional<double> max, std::string description) {
+    ParameterDecl d;
+    d.path = std::move(path);
+    d.type = ValueType::number;
+    d.unit = std::move(unit);
+    d.default_value = std::move(fallback);
+    d.minimum = min;
+    d.maximum = max;
+    d.description = std::move(description);
+    return d;
+}
+
+}  // namespace
+
+const std::vector<ParameterDecl>& train_parameters() {
+    static const std::vector<ParameterDecl> decls = [] {
+        std::vector<ParameterDecl> d;
+        d.push_back({"car_types", ValueType::object, "", json::object(), std::nullopt, std::nullopt,
+                     "car type definitions by name (configs/cars/train-*.json); each holds the consist[] car "
+                     "fields below",
+                     {}});
+        d.push_back({"consist", ValueType::array, "", nullptr, std::nullopt, std::nullopt,
+                     "the cars, car 1 (rightmost, leading the impact) first: each a car type name or an object "
+                     "{\"type\": name, field overrides...}; at least 2 cars (NC)",
+                     {}});
+        d.push_back({"consist[]", ValueType::any, "", nullptr, std::nullopt, std::nullopt,
+                     "one car: a car type name, or an object with an optional \"type\" and per-car fields", {}});
+        d.push_back({"consist[].type", ValueType::string, "", nullptr, std::nullopt, std::nullopt,
+                     "car type name (a key of car_types)", {}});
+        for (const auto& f : car_fields()) {
+            json fallback = f.fallback ? json(*f.fallback) : json(nullptr);
+            d.push_back(number("consist[]." + std::string(f.key), std::string(f.unit), fallback, f.range.min,
+                               f.range.max,
+                               std::string(f.fortran) + ": " + std::string(f.description) +
+                                   (f.range.min_exclusive ? " (must be > 0)" : "")));
+        }
+        d.push_back(number("impact_speed_mph", "mph", nullptr, 0.0, std::nullopt,
+                           "SPEED: speed of cars 1..impacted_car-1 toward the standing cars"));
+        ParameterDecl im;
+        im.path = "impacted_car";
+        im.type = ValueType::integer;
+        im.unit = "1";
+        im.minimum = 2.0;
+        im.description = "IM: number of the first impacted (standing) car, 2..NC";
+        d.push_back(im);
+        d.push_back({"options", ValueType::object, "", json::object(), std::nullopt, std::nullopt,
+                     "model options (IJK, IT, IC)", {}});
+        d.push_back({"options.degrees_of_freedom", ValueType::string, "", "lading", std::nullopt, std::nullopt,
+                     "IJK: body (1, 6 states per car), lading (2, +lading), trucks (3, +front/rear truck "
+                     "longitudinal), lading_and_trucks (4)",
+                     dof_choices()});
+        d.push_back({"options.truck_friction", ValueType::string, "", "coulomb", std::nullopt, std::nullopt,
+                     "IT: friction in the truck vertical force, coulomb (1: truck_friction_force_kips) or "
+                     "viscous (2: truck_damping_kip_s_per_in)",
+                     truck_friction_choices()});
+        d.push_back({"options.impacted_end_coupled", ValueType::boolean, "", false, std::nullopt, std::nullopt,
+                     "IC: true if the couplers at the impacted end engage (carry tension) after impact", {}});
+        d.push_back({"integration", ValueType::object, "", json::object(), std::nullopt, std::nullopt,
+                     "RKGS controls (PRMT, ST1)", {}});
+        d.push_back(number("integration.t_start_s", "s", 0.0, std::nullopt, std::nullopt, "PRMT(1): initial time"));
+        d.push_back(number("integration.t_end_s", "s", 0.8, std::nullopt, std::nullopt,
+                           "PRMT(2): final time (> t_start_s)"));
+        d.push_back(number("integration.step_s", "s", 0.002, 0.0, std::nullopt,
+                           "PRMT(3): initial increment (> 0); RKGS takes double steps of twice this"));
+        d.push_back(number("integration.accuracy", "1", 0.1, 0.0, std::nullopt,
+                           "PRMT(4): upper error bound of the step-doubling test (> 0)"));
+        d.push_back(number("integration.print_step_s", "s", 0.004, 0.0, std::nullopt,
+                           "ST1: print interval (>= 2 step_s); also when XCO and SPO advance, so results "
+                           "depend on it as in the original"));
+        return d;
+    }();
+    return decls;
+}
+
+const std::vector<OutputDecl>& train_outputs() {
+    static const std::vector<OutputDecl> decls = {
+        {"impacted_coupler_peak_buff_force_kips", "kips",
+         "most negative (compressive) force at the impacted coupler (cars IM-1, IM)", false, "peak_buff_force_kips"},
+        {"impacted_coupler_peak_buff_time_s", "s", "time of impacted_coupler_peak_buff_force_kips", false, ""},
+        {"impacted_coupler_peak_draft_force_kips", "kips",
+         "most positive (tensile) force at the impacted coupler (0 when never in tension)", false, ""},
+        {"impacted_coupler_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", false, ""},
+        {"coupler_{i}_peak_buff_force_kips", "kips", "most negative force P(i+1) of coupler i (cars i, i+1)", true, ""},
+        {"coupler_{i}_peak_buff_time_s", "s", "time of the peak buff force (NaN: never in compression)", true, ""},
+        {"coupler_{i}_peak_draft_force_kips", "kips", "most positive force of coupler i", true, ""},
+        {"coupler_{i}_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", true, ""},
+        {"coupler_{i}_disengaged", "1", "ICD(i): 1 if the coupler offset exceeded the coupler height (override)", true,
+         ""},
+        {"coupler_{i}_disengagement_time_s", "s", "time ICD(i) was raised (NaN: never)", true, ""},
+        {"car_{i}_peak_front_truck_force_kips", "kips", "largest front truck vertical force FT(i)", true, ""},
+        {"car_{i}_peak_rear_truck_force_kips", "kips", "largest rear truck vertical force RT(i)", true, ""},
+        {"car_{i}_front_truck_liftoff_time_s", "s",
+         "first accepted time the body left the front truck spring (FT = 0; NaN: never)", true, ""},
+        {"car_{i}_rear_truck_liftoff_time_s", "s", "same for the rear truck (NaN: never)", true, ""},
+        {"car_{i}_front_truck_separation_time_s", "s",
+         "time IFT(i) was raised: lift past the bolster pin length (NaN: never)", true, ""},
+        {"car_{i}_rear_truck_separation_time_s", "s", "time IRT(i) was raised (NaN: never)", true, ""},
+        {"car_{i}_max_lading_displacement_in", "in",
+         "largest |xL - x| of the lading relative to its car (lading options; NaN otherwise)", true, ""},
+        {"car_{i}_final_velocity_in_per_s", "in/s", "body velocity dx/dt at t_end_s (negative = toward -x)", true, ""},
+        {"derivative_calls", "1", "FCT calls made by RKGS", false, ""},
+        {"step_halvings", "1", "halvings forced by the RKGS error test (beyond the one per step doubling)", false, ""},
+        {"max_ihlf", "1", "largest IHLF (bisections of the initial increment) reached", false, ""},
+        {"accepted_steps", "1", "accepted RKGS double steps", false, ""},
+    };
+    return decls;
+}
+
+const std::vector<SeriesDecl>& train_series() {
+    static const std::vector<SeriesDecl> decls = {
+        {"print_time_s", "s", "T of each print (every print_step_s, as OUTP)"},
+        {"print_ihlf", "1", "IHLF at each print"},
+        {"car_x_in", "in", "x of every car at every print (print-major: NC values per print)"},
+        {"car_velocity_in_per_s", "in/s", "dx/dt of every car at every print"},
+        {"car_y_in", "in", "y of every car at every print"},
+        {"car_vertical_velocity_in_per_s", "in/s", "dy/dt of every car at every print"},
+        {"car_pitch_rad", "rad", "theta of every car at every print"},
+        {"car_pitch_rate_rad_per_s", "rad/s", "dtheta/dt of every car at every print"},
+        {"lading_x_in", "in", "xL of every car at every print (lading options)"},
+        {"lading_velocity_in_per_s", "in/s", "dxL/dt of every car at every print (lading options)"},
+        {"front_truck_x_in", "in", "xF of every car at every print (truck options)"},
+        {"front_truck_velocity_in_per_s", "in/s", "dxF/dt (truck options)"},
+        {"rear_truck_x_in", "in", "xR (truck options)"},
+        {"rear_truck_velocity_in_per_s", "in/s", "dxR/dt (truck options)"},
+        {"coupler_force_kips", "kips", "P(I+1), I = 1..NC, at every print (the last is 0)"},
+        {"coupler_x1_in", "in", "X1(I), I = 1..NC"},
+        {"coupler_x2_in", "in", "X2(I), I = 1..NC"},
+        {"coupler_xc_in", "in", "XC(I), I = 1..NC"},
+        {"vertical_coupler_force_kips", "kips", "V(I+1), I = 1..NC"},
+        {"lading_force_kips", "kips", "FL(I)"},
+        {"front_truck_horizontal_force_kips", "kips", "FH(I)"},
+        {"rear_truck_horizontal_force_kips", "kips", "RH(I)"},
+        {"front_truck_vertical_force_kips", "kips", "FT(I)"},
+        {"rear_truck_vertical_force_kips", "kips", "RT(I)"},
+        {"front_center_plate_displacement_in", "in", "FD(I)"},
+        {"rear_center_plate_displacement_in", "in", "RD(I)"},
+        {"coupler_offset_in", "in", "SP(I)"},
+        {"front_truck_separated", "1", "IFT(I)"},
+        {"rear_truck_separated", "1", "IRT(I)"},
+        {"coupler_disengaged", "1", "ICD(I)"},
+    };
+    return decls;
+}
+
+}  // namespace sweep::models::train

@@ -1,0 +1,171 @@
+// The train model as the engine sees it: declarations, check(), run() and the train-deck importer.
+#include <cmath>
+#include <sstream>
+
+#include "models/train/declarations.hpp"
+#include "models/train/deck.hpp"
+#include "models/train/input.hpp"
+#include "models/train/plugin.hpp"
+#include "models/train/simulation.hpp"
+
+namespace sweep::models {
+namespace {
+
+using namespace sweep::models::train;
+
+std::string format(double v) {
+    std::ostringstream out;
+    out.precision(6);
+    out << v;
+    return out.str();
+}
+
+void put_series(RunResult& result, const Simulation& sim, const Problem& problem) {
+    const int nc = static_cast<int>(problem.cars.size());
+    const auto add = [&](Series which, auto&& value_of) {
+        SeriesValue s{which, {}};
+        s.values.reserve(sim.prints.size() * static_cast<std::size_t>(nc));
+        for (const auto& rec : sim.prints) {
+            for (int i = 1; i <= nc; ++i) s.values.push_back(value_of(rec, i));
+        }
+        result.series.push_back(std::move(s));
+    };
+    SeriesValue times{print_time, {}};
+    SeriesValue ihlf{print_ihlf, {}};
+    for (const auto& rec : sim.prints) {
+        times.values.push_back(rec.t_s);
+        ihlf.values.push_back(rec.ihlf);
+    }
+    result.series.push_back(std::move(times));
+    result.series.push_back(std::move(ihlf));
+    const auto state = [&](Series which, const char* name) {
+        add(which, [&](const PrintRecord& rec, int i) { return printed_value(rec, problem.dof, nc, name, i); });
+    };
+    state(car_x, "X");
+    state(car_velocity, "DX");
+    state(car_y, "Y");
+    state(car_vertical_velocity, "DY");
+    state(car_pitch, "TH");
+    state(car_pitch_rate, "DTH");
+    if (has_lading(problem.dof)) {
+        state(lading_x, "XL");
+        state(lading_velocity, "DXL");
+    }
+    if (has_trucks(problem.dof)) {
+        state(front_truck_x, "XF");
+        state(front_truck_velocity, "DXF");
+        state(rear_truck_x, "XR");
+        state(rear_truck_velocity, "DXR");
+    }
+    add(coupler_force, [](const PrintRecord& rec, int i) { return rec.forces.p[i + 1]; });
+    add(coupler_x1, [](const PrintRecord& rec, int i) { return rec.forces.x1[i]; });
+    add(coupler_x2, [](const PrintRecord& rec, int i) { return rec.forces.x2[i]; });
+    add(coupler_xc, [](const PrintRecord& rec, int i) { return rec.forces.xc[i]; });
+    add(vertical_coupler_force, [](const PrintRecord& rec, int i) { return rec.forces.v[i + 1]; });
+    add(lading_force, [](const PrintRecord& rec, int i) { return rec.forces.fl[i]; });
+    add(front_truck_horizontal_force, [](const PrintRecord& rec, int i) { return rec.forces.fh[i]; });
+    add(rear_truck_horizontal_force, [](const PrintRecord& rec, int i) { return rec.forces.rh[i]; });
+    add(front_truck_vertical_force, [](const PrintRecord& rec, int i) { return rec.forces.ft[i]; });
+    add(rear_truck_vertical_force, [](const PrintRecord& rec, int i) { return rec.forces.rt[i]; });
+    add(front_center_plate_displacement, [](const PrintRecord& rec, int i) { return rec.forces.fd[i]; });
+    add(rear_center_plate_displacement, [](const PrintRecord& rec, int i) { return rec.forces.rd[i]; });
+    add(coupler_offset, [](const PrintRecord& rec, int i) { return rec.forces.sp[i]; });
+    add(front_truck_separated, [](const PrintRecord& rec, int i) { return double(rec.forces.ift[i]); });
+    add(rear_truck_separated, [](const PrintRecord& rec, int i) { return double(rec.forces.irt[i]); });
+    add(coupler_disengaged_flag, [](const PrintRecord& rec, int i) { return double(rec.forces.icd[i]); });
+}
+
+void put_scalars(RunResult& result, const Simulation& sim, const Problem& problem) {
+    const auto impacted = static_cast<std::size_t>(problem.impacted_car - 2);
+    const CouplerSummary& ic = sim.couplers[impacted];
+    result.set(impacted_buff_force, ic.buff.value);
+    result.set(impacted_buff_time, ic.buff.time_s);
+    result.set(impacted_draft_force, ic.draft.value);
+    result.set(impacted_draft_time, ic.draft.time_s);
+    for (std::size_t k = 0; k < sim.couplers.size(); ++k) {
+        const auto i = static_cast<std::int32_t>(k + 1);
+        const CouplerSummary& c = sim.couplers[k];
+        result.set(coupler_buff_force, i, c.buff.value);
+        result.set(coupler_buff_time, i, c.buff.time_s);
+        result.set(coupler_draft_force, i, c.draft.value);
+        result.set(coupler_draft_time, i, c.draft.time_s);
+        result.set(coupler_disengaged, i, c.disengaged ? 1.0 : 0.0);
+        result.set(coupler_disengagement_time, i, c.disengagement_time_s);
+    }
+    for (std::size_t k = 0; k < sim.cars.size(); ++k) {
+        const auto i = static_cast<std::int32_t>(k + 1);
+        const CarSummary& c = sim.cars[k];
+        result.set(car_peak_front_truck, i, c.peak_front_truck_kips);
+        result.set(car_peak_rear_truck, i, c.peak_rear_truck_kips);
+        result.set(car_front_liftoff_time, i, c.front_liftoff_time_s);
+        result.set(car_rear_liftoff_time, i, c.rear_liftoff_time_s);
+        result.set(car_front_separation_time, i, c.front_separation_time_s);
+        result.set(car_rear_separation_time, i, c.rear_separation_time_s);
+        result.set(car_max_lading_displacement, i,
+                   has_lading(problem.dof) ? c.max_lading_displacement_in : std::nan(""));
+        result.set(car_final_velocity, i, c.final_velocity_in_per_s);
+    }
+    result.set(derivative_calls, static_cast<double>(sim.rkgs.stats.derivative_calls));
+    result.set(step_halvings, static_cast<double>(sim.rkgs.stats.error_halvings));
+    result.set(max_ihlf, sim.rkgs.stats.max_ihlf);
+    result.set(accepted_steps, static_cast<double>(sim.rkgs.stats.accepted_steps));
+}
+
+class TrainModel final : public Model {
+public:
+    std::string_view name() const override { return "train"; }
+    std::string_view version() const override { return "1.0.0"; }
+    std::string_view description() const override {
+        return "Yin (1980) longitudinal-vertical train action model, FRA/ORD-76/278: railcar impact with draft "
+               "gear hysteresis, truck lift-off and coupler override";
+    }
+    const std::vector<ParameterDecl>& parameters() const override { return train_parameters(); }
+    const std::vector<OutputDecl>& outputs() const override { return train_outputs(); }
+    const std::vector<SeriesDecl>& series() const override { return train_series(); }
+    std::vector<Importer> importers() const override {
+        return {Importer{"train-deck", "Yin's card-image input deck (6I5 card, 8F10.0 cards) into a train study",
+                         [](const std::filesystem::path& file) { return import_deck(file); }}};
+    }
+    void check(const json& input) const override { static_cast<void>(parse_problem(input)); }
+    RunResult run(const json& input, const RunContext& context) const override {
+        const Problem problem = parse_problem(input);
+        SimulationOptions options;
+        options.record_prints = context.want_series;
+        options.context = &context;
+        const Simulation sim = simulate(problem, options);
+        RunResult result;
+        if (sim.timed_out) {
+            result.fail(Outcome::timeout, "time budget exceeded at t = " + format(sim.rkgs.x) + " s of " +
+                                              format(problem.integration.t_end_s) + " s");
+            return result;
+        }
+        if (sim.diverged) {
+            result.fail(Outcome::diverged, "state became NaN or infinite near t = " + format(sim.diverged_at_s) + " s");
+            return result;
+        }
+        switch (sim.rkgs.status) {
+        case RkgsStatus::ok: break;
+        case RkgsStatus::step_underflow:
+            result.fail(Outcome::step_underflow,
+                        "RKGS IHLF = 11: error " + format(sim.rkgs.delt) + " still above the bound " +
+                            format(problem.integration.accuracy) + " after 10 halvings (increment " +
+                            format(sim.rkgs.h) + " s) at t = " + format(sim.rkgs.x) + " s");
+            return result;
+        case RkgsStatus::zero_step:
+        case RkgsStatus::wrong_sign:
+        case RkgsStatus::stopped:
+            result.fail(Outcome::error, "RKGS stopped with IHLF = " + std::to_string(int(sim.rkgs.status)) +
+                                            " at t = " + format(sim.rkgs.x) + " s");
+            return result;
+        }
+        put_scalars(result, sim, problem);
+        if (context.want_series) put_series(result, sim, problem);
+        return result;
+    }
+};
+
+}  // namespace
+
+std::shared_ptr<const sweep::Model> make_train_model() { return std::make_shared<TrainModel>(); }
+
+}  // namespace sweep::models
