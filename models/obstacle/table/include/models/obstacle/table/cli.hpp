@@ -1,0 +1,19 @@
+// The two commands with their streams passed in (commands() binds std::cout and std::cerr), so
+// tests can run them whole. Return the exit code: 0 ok, 2 usage error (message on `err`).
+// Bad input files throw FileInputError, which the sweep CLI prints.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "sweep/model.hpp"
+
+namespace sweep::obstacle_table {
+
+int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& services, std::ostream& out,
+                   std::ostream& err);
+
+int run_interp(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace sweep::obstacle_table

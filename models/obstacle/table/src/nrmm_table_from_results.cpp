@@ -1,0 +1,175 @@
+// A results file's rows -> the NRMM table grid (terrain-file order).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/obstacle/table/nrmm_table.hpp"
+#include "sweep/error.hpp"
+
+namespace sweep::obstacle_table {
+
+namespace {
+
+constexpr const char* height_param = "obstacle.height_in";
+constexpr const char* angle_param = "obstacle.approach_angle_deg";
+constexpr const char* width_param = "obstacle.width_in";
+constexpr const char* grade_param = "grade_percent";
+
+std::string number_text(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+}
+
+// A parameter per row: its /runs column when swept, else the value in the study's base.
+std::vector<double> parameter_values(const ResultsTable& results, const std::string& file, const std::string& path,
+                                     std::optional<double> fallback) {
+    const std::size_t rows = results.run_id.size();
+    if (const auto* column = results.column(path)) return *column;
+    std::string pointer = "/base";
+    for (std::size_t start = 0; start <= path.size();) {
+        const std::size_t dot = std::min(path.find('.', start), path.size());
+        pointer += '/';
+        pointer += path.substr(start, dot - start);
+        start = dot + 1;
+    }
+    const json::json_pointer where(pointer);
+    if (results.study.contains(where)) {
+        const json& value = results.study.at(where);
+        if (!value.is_number()) {
+            throw FileInputError(file, "/study" + pointer, "expected a number, found " + std::string(value.type_name()));
+        }
+        return std::vector<double>(rows, value.get<double>());
+    }
+    if (fallback) return std::vector<double>(rows, *fallback);
+    throw FileInputError(file, "/study" + pointer,
+                         "missing: " + path + " is neither a swept column in /runs nor set in the study's base");
+}
+
+const std::vector<double>& output_column(const ResultsTable& results, const std::string& file, const std::string& name) {
+    if (const auto* column = results.column(name)) return *column;
+    throw FileInputError(file, "/runs/" + name, "column missing (expected the obstacle model's output " + name + ")");
+}
+
+// Distinct values in order of first appearance, and each row's index into them.
+struct Axis {
+    std::vector<double> values;
+    std::vector<std::size_t> index_of_row;
+};
+
+Axis axis_of(const std::vector<double>& per_row) {
+    Axis axis;
+    for (double v : per_row) {
+        std::size_t k = 0;
+        while (k < axis.values.size() && axis.values[k] != v) ++k;
+        if (k == axis.values.size()) axis.values.push_back(v);
+        axis.index_of_row.push_back(k);
+    }
+    return axis;
+}
+
+std::string node_text(double h, double a, double w) {
+    return "height " + number_text(h) + " in, angle " + number_text(a) + " deg, width " + number_text(w) + " in";
+}
+
+std::string one_line(std::string text) {
+    for (char& c : text) {
+        if (c == '\n' || c == '\r') c = ' ';
+    }
+    return text;
+}
+
+}  // namespace
+
+NrmmTable table_from_results(const ResultsTable& results, const std::string& file) {
+    if (results.model != "obstacle") {
+        throw FileInputError(file, "/study", "results of model '" + results.model +
+                                                 "': nrmm-table needs an obstacle study (model \"obstacle\")");
+    }
+    const std::size_t rows = results.run_id.size();
+    if (rows == 0) throw FileInputError(file, "/runs", "no runs: nothing to tabulate");
+
+    const std::vector<double> heights = parameter_values(results, file, height_param, std::nullopt);
+    const std::vector<double> angles = parameter_values(results, file, angle_param, std::nullopt);
+    const std::vector<double> widths = parameter_values(results, file, width_param, std::nullopt);
+    const std::vector<double> grades = parameter_values(results, file, grade_param, 0.0);
+    const auto& clrmin = output_column(results, file, "clrmin_in");
+    const auto& foomax = output_column(results, file, "foomax_lb");
+    const auto& foo = output_column(results, file, "foo_lb");
+    const std::vector<double>* flags = results.column("flag");
+
+    for (std::size_t r = 1; r < rows; ++r) {
+        if (grades[r] != grades[0]) {
+            throw FileInputError(file, "/runs/grade_percent",
+                                 "the runs have more than one grade (" + number_text(grades[0]) + " and " +
+                                     number_text(grades[r]) + " %): write one table per grade");
+        }
+    }
+
+    const Axis h = axis_of(heights), a = axis_of(angles), w = axis_of(widths);
+    NrmmTable table;
+    table.height_count = static_cast<int>(h.values.size());
+    table.angle_count = static_cast<int>(a.values.size());
+    table.width_count = static_cast<int>(w.values.size());
+    table.grade_percent = grades[0];
+    const std::size_t nodes = h.values.size() * a.values.size() * w.values.size();
+
+    std::vector<std::optional<std::size_t>> row_of_node(nodes);
+    for (std::size_t r = 0; r < rows; ++r) {
+        const std::size_t node =
+            h.index_of_row[r] + h.values.size() * (a.index_of_row[r] + a.values.size() * w.index_of_row[r]);
+        if (row_of_node[node]) {
+            throw FileInputError(file, "/runs",
+                                 node_text(heights[r], angles[r], widths[r]) + " appears in runs " +
+                                     std::to_string(results.run_id[*row_of_node[node]]) + " and " +
+                                     std::to_string(results.run_id[r]) +
+                                     ": the study varies more than the obstacle (write one table per vehicle)");
+        }
+        row_of_node[node] = r;
+    }
+    for (std::size_t node = 0; node < nodes; ++node) {
+        if (row_of_node[node]) continue;
+        const std::size_t ih = node % h.values.size();
+        const std::size_t ia = (node / h.values.size()) % a.values.size();
+        const std::size_t iw = node / (h.values.size() * a.values.size());
+        throw FileInputError(file, "/runs",
+                             "the runs are not a complete height x angle x width grid (" +
+                                 std::to_string(h.values.size()) + " x " + std::to_string(a.values.size()) + " x " +
+                                 std::to_string(w.values.size()) + " = " + std::to_string(nodes) +
+                                 " nodes, " + std::to_string(rows) + " runs): no run has " +
+                                 node_text(h.values[ih], a.values[ia], w.values[iw]));
+    }
+
+    table.entries.reserve(nodes);
+    for (std::size_t node = 0; node < nodes; ++node) {
+        const std::size_t r = *row_of_node[node];
+        TableEntry entry;
+        entry.height_in = heights[r];
+        entry.approach_angle_deg = angles[r];
+        entry.width_in = widths[r];
+        const double flag_value = flags ? (*flags)[r] : 0.0;
+        const int flag = std::isfinite(flag_value) ? static_cast<int>(std::lround(flag_value)) : 0;
+        const int status = r < results.status.size() ? results.status[r] : 0;
+        const bool finite = std::isfinite(clrmin[r]) && std::isfinite(foomax[r]) && std::isfinite(foo[r]);
+        if (flag == static_cast<int>(RowFlag::beyond_vertical)) {
+            entry.kind = EntryKind::beyond_vertical;
+        } else if (status != 0 || !finite) {
+            entry.kind = EntryKind::not_completed;
+            std::string why = r < results.failure_message.size() ? one_line(results.failure_message[r]) : "";
+            if (why.empty()) why = status == 2 ? "not run" : status == 1 ? "run failed" : "output is not a number";
+            entry.message = why;
+        } else {
+            entry.min_clearance_in = clrmin[r];
+            entry.max_force_lb = foomax[r];
+            entry.mean_force_lb = foo[r];
+            entry.solver_warning = flag == static_cast<int>(RowFlag::solver_failure);
+        }
+        table.entries.push_back(std::move(entry));
+    }
+    return table;
+}
+
+}  // namespace sweep::obstacle_table

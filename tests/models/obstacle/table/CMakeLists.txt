@@ -1,0 +1,16 @@
+# Tests of the NRMM obstacle table tools (sweep_obstacle_table): added by
+# tests/models/obstacle/CMakeLists.txt.
+set(obstacle_table_tests
+  test_fortran_io
+  test_nrmm_table_format
+  test_table_from_results
+  test_table_reader
+  test_interpolation
+  test_terrain_file
+  test_table_cli)
+foreach(test IN LISTS obstacle_table_tests)
+  add_executable(obstacle_table_${test} ${test}.cpp)
+  target_link_libraries(obstacle_table_${test} PRIVATE sweep_obstacle_table GTest::gtest_main sweep_warnings)
+  target_compile_definitions(obstacle_table_${test} PRIVATE SWEEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  gtest_discover_tests(obstacle_table_${test} PROPERTIES LABELS "unit")
+endforeach()
