@@ -47,8 +47,16 @@ std::string Range::describe() const {
     }
     if (min) return (min_exclusive ? "> " : ">= ") + format_number(*min);
     if (max) return (max_exclusive ? "< " : "<= ") + format_number(*max);
-    return "finite";
+    return "";
 }
+
+namespace {
+// "a number > 0", or just "a number" when unbounded
+std::string expected(const char* what, const Range& range) {
+    const auto bounds = range.describe();
+    return bounds.empty() ? std::string(what) : std::string(what) + " " + bounds;
+}
+}  // namespace
 
 std::string json_type_name(const nlohmann::json& value) {
     switch (value.type()) {
@@ -119,12 +127,11 @@ namespace {
 
 double checked_number(const nlohmann::json& v, const std::string& pointer, const Range& range) {
     if (!v.is_number()) {
-        throw InputError(pointer, "expected a number " + range.describe() + ", got " + json_type_name(v));
+        throw InputError(pointer, "expected " + expected("a number", range) + ", got " + json_type_name(v));
     }
     const double x = v.get<double>();
     if (!range.contains(x)) {
-        throw InputError(pointer, "value " + format_number(x) + " out of range (expected a number " +
-                                      range.describe() + ")");
+        throw InputError(pointer, "value " + format_number(x) + " out of range (expected " + expected("a number", range) + ")");
     }
     return x;
 }
@@ -132,12 +139,11 @@ double checked_number(const nlohmann::json& v, const std::string& pointer, const
 long long checked_integer(const nlohmann::json& v, const std::string& pointer, const Range& range) {
     const bool integral_float = v.is_number_float() && std::floor(v.get<double>()) == v.get<double>();
     if (!v.is_number_integer() && !v.is_number_unsigned() && !integral_float) {
-        throw InputError(pointer, "expected an integer " + range.describe() + ", got " + json_type_name(v));
+        throw InputError(pointer, "expected " + expected("an integer", range) + ", got " + json_type_name(v));
     }
     const double x = v.get<double>();
     if (!range.contains(x)) {
-        throw InputError(pointer, "value " + format_number(x) + " out of range (expected an integer " +
-                                      range.describe() + ")");
+        throw InputError(pointer, "value " + format_number(x) + " out of range (expected " + expected("an integer", range) + ")");
     }
     return static_cast<long long>(x);
 }
@@ -145,11 +151,11 @@ long long checked_integer(const nlohmann::json& v, const std::string& pointer, c
 }  // namespace
 
 double InputView::number(std::string_view key, const Range& range) const {
-    return checked_number(field(key, "a number " + range.describe()), pointer_to(key), range);
+    return checked_number(field(key, expected("a number", range)), pointer_to(key), range);
 }
 
 long long InputView::integer(std::string_view key, const Range& range) const {
-    return checked_integer(field(key, "an integer " + range.describe()), pointer_to(key), range);
+    return checked_integer(field(key, expected("an integer", range)), pointer_to(key), range);
 }
 
 bool InputView::boolean(std::string_view key) const {

@@ -51,8 +51,9 @@ json parse_text(const std::string& text, const fs::path& file) {
 }
 
 // Replaces every {"$ref": "file.json", ...overrides} by the referenced document (overrides merged on top).
-void inline_refs(json& node, const fs::path& file, const std::string& pointer, std::vector<fs::path>& chain,
-                 std::vector<RefOrigin>& origins) {
+// `pointer` is local to `file` (for its errors); `absolute` is where the node sits in the study.
+void inline_refs(json& node, const fs::path& file, const std::string& pointer, const std::string& absolute,
+                 std::vector<fs::path>& chain, std::vector<RefOrigin>& origins) {
     if (node.is_object()) {
         auto ref = node.find("$ref");
         if (ref != node.end()) {
@@ -72,25 +73,28 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, s
             patch.erase("$ref");
             json content = parse_text(read_text(target, file, pointer + "/$ref"), target);
             chain.push_back(target);
-            origins.push_back({pointer, target});
-            inline_refs(content, target, "", chain, origins);
+            origins.push_back({absolute, target});
+            inline_refs(content, target, "", absolute, chain, origins);
             chain.pop_back();
             deep_merge(content, patch);
             node = std::move(content);
             // overrides may themselves hold $refs relative to the citing file
             if (node.is_object() || node.is_array()) {
                 for (auto& [key, value] : node.items()) {
-                    if (patch.contains(key)) inline_refs(value, file, pointer + "/" + escape_pointer_token(key), chain, origins);
+                    const std::string token = "/" + escape_pointer_token(key);
+                    if (patch.contains(key)) inline_refs(value, file, pointer + token, absolute + token, chain, origins);
                 }
             }
             return;
         }
         for (auto& [key, value] : node.items()) {
-            inline_refs(value, file, pointer + "/" + escape_pointer_token(key), chain, origins);
+            const std::string token = "/" + escape_pointer_token(key);
+            inline_refs(value, file, pointer + token, absolute + token, chain, origins);
         }
     } else if (node.is_array()) {
         for (std::size_t i = 0; i < node.size(); ++i) {
-            inline_refs(node[i], file, pointer + "/" + std::to_string(i), chain, origins);
+            const std::string token = "/" + std::to_string(i);
+            inline_refs(node[i], file, pointer + token, absolute + token, chain, origins);
         }
     }
 }
@@ -231,7 +235,7 @@ Study parse_study(const std::string& text, const fs::path& file) {
         throw FileInputError(file.string(), "", "expected a study object at the top level, got " + json_type_name(study.document));
     }
     std::vector<fs::path> chain{fs::weakly_canonical(file)};
-    inline_refs(study.document, file, "", chain, study.refs);
+    inline_refs(study.document, file, "", "", chain, study.refs);
     study.sha256 = sha256_hex(canonical_dump(study.document));
 
     try {

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "sweep/input.hpp"
+
+using sweep::InputView;
+using json = nlohmann::json;
+
+namespace {
+std::string error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const sweep::InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+}  // namespace
+
+TEST(InputView, ReadsTypedFieldsWithDefaults) {
+    const json j = {{"h_in", 3.5}, {"n", 4}, {"on", true}, {"name", "m151"}, {"xs", {1, 2}}};
+    const InputView in(j, "/vehicle");
+    EXPECT_EQ(in.number("h_in"), 3.5);
+    EXPECT_EQ(in.integer("n"), 4);
+    EXPECT_TRUE(in.boolean("on"));
+    EXPECT_EQ(in.string("name"), "m151");
+    EXPECT_EQ(in.number_or("missing", 7.0), 7.0);
+    EXPECT_EQ(in.numbers("xs"), (std::vector<double>{1, 2}));
+}
+
+TEST(InputView, ErrorsNameThePointerAndTheExpectation) {
+    const json j = {{"w", -1.0}, {"n", 2.5}, {"s", 3}, {"kind", "bogus"}, {"list", {1}}};
+    const InputView in(j, "/cars/2");
+    EXPECT_EQ(error_of([&] { in.number("w", {.min = 0.0, .min_exclusive = true}); }),
+              "/cars/2/w: value -1 out of range (expected a number > 0)");
+    EXPECT_EQ(error_of([&] { in.number("absent"); }), "/cars/2/absent: missing required field (expected a number)");
+    EXPECT_EQ(error_of([&] { in.integer("n"); }), "/cars/2/n: expected an integer, got a number");
+    EXPECT_EQ(error_of([&] { in.string("s"); }), "/cars/2/s: expected a string, got an integer");
+    EXPECT_EQ(error_of([&] { in.choice("kind", {"tank", "box"}); }),
+              "/cars/2/kind: unknown value \"bogus\" (expected one of \"tank\", \"box\")");
+    EXPECT_EQ(error_of([&] { in.array("list", 2); }), "/cars/2/list: expected an array of at least 2 elements, got 1");
+    EXPECT_EQ(error_of([&] { in.only({"w", "n", "s", "kind", "lists"}); }),
+              "/cars/2/list: unknown field \"list\" (did you mean \"lists\"?)");
+}
+
+TEST(Range, DescribesItself) {
+    EXPECT_EQ((sweep::Range{.min = 0.0, .max = 90.0}).describe(), "in [0, 90]");
+    EXPECT_EQ((sweep::Range{.min = 0.0, .min_exclusive = true}).describe(), "> 0");
+    EXPECT_FALSE((sweep::Range{}).contains(std::nan("")));
+}
+
+TEST(DidYouMean, SuggestsOnlyCloseWords) {
+    EXPECT_EQ(sweep::did_you_mean("hieght_in", {"height_in", "width_in"}).value_or(""), "height_in");
+    EXPECT_FALSE(sweep::did_you_mean("completely_else", {"height_in", "width_in"}).has_value());
+}

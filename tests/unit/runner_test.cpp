@@ -1,0 +1,65 @@
+// The runner in-process: failures captured per run, results identical whatever the thread count.
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "oscillator_model.hpp"
+#include "sweep/runner.hpp"
+#include "sweep/study.hpp"
+#include "sweep/validate.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* k_study = R"({"model": "oscillator", "base": {"fail_above_stiffness": 650, "modes": 2},
+    "axes": [{"param": "mass_kg", "values": [0.5, 1, 2]}, {"param": "stiffness_n_per_m", "range": {"start": 100, "stop": 800, "step": 100}}]})";
+}
+
+TEST(Runner, ExecuteRunCapturesExceptions) {
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto study = sweep::parse_study(k_study, "s.json");
+    const auto plan = sweep::validate_study(study, *model);
+    const auto ok = sweep::execute_run(*model, plan, 0, {});
+    EXPECT_EQ(ok.status, sweep::RunStatus::ok);
+    const auto bad = sweep::execute_run(*model, plan, 7, {});  // k = 800 > 650
+    EXPECT_EQ(bad.status, sweep::RunStatus::failed);
+    EXPECT_EQ(bad.result.outcome, sweep::Outcome::error);
+    EXPECT_EQ(bad.result.message, "stiffness 800.0 N/m is above fail_above_stiffness");
+    EXPECT_TRUE(bad.result.scalars.empty());
+}
+
+TEST(Runner, TimeoutIsAnOutcome) {
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto study = sweep::parse_study(R"({"model": "oscillator", "base": {"sleep_s": 5}})", "s.json");
+    const auto plan = sweep::validate_study(study, *model);
+    sweep::RunContext context;
+    context.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+    const auto r = sweep::execute_run(*model, plan, 0, context);
+    EXPECT_EQ(r.result.outcome, sweep::Outcome::timeout);
+    EXPECT_LT(r.wall_s, 2.0);  // stopped long before its 5 s
+}
+
+TEST(Runner, StudyCompletesAroundFailures) {
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto study = sweep::parse_study(k_study, "s.json");
+    const auto plan = sweep::validate_study(study, *model);
+    const fs::path out = fs::temp_directory_path() / ("sweep-runner-" + std::to_string(::getpid()) + ".h5");
+    sweep::ResultsWriter writer(out, study, *model, plan, {plan.run_count(), 0, 1}, {});
+    sweep::RunnerOptions options;
+    options.threads = 2;
+    options.selection = {plan.run_count(), 0, 1};
+    const auto summary = sweep::run_study(study, *model, plan, writer, options);
+    writer.close({});
+    EXPECT_EQ(summary.failed, 6u);  // k = 700, 800 for each of 3 masses
+    EXPECT_EQ(summary.ok, 18u);
+    EXPECT_EQ(summary.not_run, 0u);
+    const auto table = sweep::read_table(out);
+    ASSERT_EQ(table.status.size(), 24u);
+    EXPECT_EQ(table.status[7], 1);
+    EXPECT_EQ(table.failure_message[7], "stiffness 800.0 N/m is above fail_above_stiffness");
+    EXPECT_TRUE(std::isnan((*table.column("peak_displacement_m"))[7]));
+    EXPECT_GT((*table.column("peak_displacement_m"))[0], 0.0);
+    fs::remove(out);
+}

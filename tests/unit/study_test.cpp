@@ -1,0 +1,70 @@
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "sweep/error.hpp"
+#include "sweep/study.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string error_of(const std::string& text, const fs::path& file = "/tmp/study.json") {
+    try {
+        sweep::parse_study(text, file);
+    } catch (const sweep::FileInputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+fs::path temp_dir() {
+    const auto dir = fs::temp_directory_path() / ("sweep-study-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir / "vehicles");
+    return dir;
+}
+}  // namespace
+
+TEST(Study, SyntaxErrorsGiveLineAndColumn) {
+    EXPECT_EQ(error_of("{\n  \"model\": \"oscillator\",\n  \"axes\": [,]\n}"),
+              "/tmp/study.json: line 3, column 12: invalid JSON: syntax error while parsing value - unexpected ','; "
+              "expected '[', '{', or a literal");
+}
+
+TEST(Study, StructureErrorsNameThePointer) {
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"param": "x", "values": []}]})"),
+              "/tmp/study.json: /axes/0/values: expected a non-empty array");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axis": []})"),
+              "/tmp/study.json: /axis: unknown field \"axis\" (did you mean \"axes\"?)");
+    EXPECT_EQ(error_of(R"({"axes": []})"), "/tmp/study.json: /model: missing required field (expected a string)");
+}
+
+TEST(Study, RefsAreInlinedRelativeToTheCitingFile) {
+    const auto dir = temp_dir();
+    std::ofstream(dir / "vehicles" / "v.json") << R"({"mass_kg": 2.0, "inner": {"$ref": "w.json"}})";
+    std::ofstream(dir / "vehicles" / "w.json") << R"({"k": 1})";
+    const auto s = sweep::parse_study(R"({"model": "m", "base": {"vehicle": {"$ref": "vehicles/v.json", "mass_kg": 3.0}}})",
+                                      dir / "study.json");
+    EXPECT_EQ(s.base["vehicle"]["mass_kg"], 3.0);  // overrides win
+    EXPECT_EQ(s.base["vehicle"]["inner"]["k"], 1);
+    ASSERT_EQ(s.refs.size(), 2u);
+    const auto [file, pointer] = s.locate("/base/vehicle/inner/k");
+    EXPECT_EQ(file.filename(), "w.json");
+    EXPECT_EQ(pointer, "/k");
+    fs::remove_all(dir);
+}
+
+TEST(Study, MissingRefIsNamed) {
+    EXPECT_EQ(error_of(R"({"model": "m", "base": {"v": {"$ref": "nowhere.json"}}})", "/tmp/x/study.json"),
+              "/tmp/x/study.json: /base/v/$ref: $ref file \"/tmp/x/nowhere.json\" cannot be opened (does it exist?)");
+}
+
+TEST(Study, ShaIsOfTheCanonicalDocument) {
+    const auto a = sweep::parse_study(R"({"model": "m", "base": {"a": 1, "b": 2}})", "/tmp/a.json");
+    const auto b = sweep::parse_study("{\"base\": {\"b\": 2,\n \"a\": 1}, \"model\": \"m\"}", "/tmp/b.json");
+    EXPECT_EQ(a.sha256, b.sha256);
+    const auto c = sweep::parse_study(R"({"model": "m", "base": {"a": 1, "b": 3}})", "/tmp/c.json");
+    EXPECT_NE(a.sha256, c.sha256);
+}

@@ -1,0 +1,61 @@
+#include <gtest/gtest.h>
+
+#include "oscillator_model.hpp"
+#include "sweep/error.hpp"
+#include "sweep/study.hpp"
+#include "sweep/validate.hpp"
+
+namespace {
+std::string error_of(const std::string& text) {
+    const auto model = sweep::testing::make_oscillator_model();
+    try {
+        const auto s = sweep::parse_study(text, "s.json");
+        sweep::validate_study(s, *model);
+    } catch (const sweep::FileInputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+}  // namespace
+
+TEST(Validate, AcceptsAGoodStudy) {
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "base": {"options": {"anything": [1, 2]}},
+                           "axes": [{"param": "mass_kg", "values": [1, 2]}, {"param": "label", "values": ["a", "b"]}]})"),
+              "no error");
+}
+
+TEST(Validate, UnknownParameterSuggestsTheClosest) {
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"param": "mass_kgs", "values": [1]}]})"),
+              "s.json: /axes/0/param: unknown parameter \"mass_kgs\" (did you mean \"mass_kg\"?)");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "base": {"stifness_n_per_m": 3}})"),
+              "s.json: /base/stifness_n_per_m: unknown parameter \"stifness_n_per_m\" (did you mean \"stiffness_n_per_m\"?)");
+}
+
+TEST(Validate, TypesRangesAndChoices) {
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"param": "mass_kg", "values": [1, "heavy"]}]})"),
+              "s.json: /axes/0/values/1: expected a number for \"mass_kg\", got a string");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"param": "damping_ratio", "values": [0.1, 1.5]}]})"),
+              "s.json: /axes/0/values/1: value 1.5 out of range for \"damping_ratio\" (expected a number in [0, 0.99])");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "base": {"label": "z"}})"),
+              "s.json: /base/label: unknown value \"z\" for \"label\" (expected one of \"a\", \"b\", \"c\")");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"param": "modes", "values": [2.5]}]})"),
+              "s.json: /axes/0/values/0: expected an integer for \"modes\", got 2.5");
+}
+
+TEST(Validate, ModelRulesAreCheckedPerAxisValue) {
+    // dt_s < t_end_s is the model's own cross-field rule; the third value breaks it
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "base": {"dt_s": 0.01},
+                           "axes": [{"param": "t_end_s", "values": [1, 2, 0.005]}]})"),
+              "s.json: /base/dt_s: time step must be smaller than t_end_s (0.005 s)");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"zip": {"t_end_s": [1, 2], "dt_s": [0.1, 3]}}]})"),
+              "s.json: /axes/0/zip/dt_s/1: time step must be smaller than t_end_s (2.0 s)");
+}
+
+TEST(Validate, RunLimitNeedsForce) {
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto s = sweep::parse_study(R"({"model": "oscillator", "limits": {"max_runs": 5},
+                                          "axes": [{"param": "mass_kg", "linspace": {"start": 1, "stop": 2, "num": 6}}]})",
+                                      "s.json");
+    EXPECT_THROW(sweep::validate_study(s, *model), sweep::FileInputError);
+    EXPECT_EQ(sweep::validate_study(s, *model, {.force = true}).run_count(), 6u);
+}
