@@ -88,18 +88,20 @@ ProfileData read_profile_csv(const std::filesystem::path& file) {
     }
     if (header.empty()) fail(file, "", "empty profile file (expected a header and at least two rows)");
     if (distance.size() < 2) fail(file, "", "expected at least two profile points, got " + std::to_string(distance.size()));
-    data.spacing_in = (distance.back() - distance.front()) / static_cast<double>(distance.size() - 1);
-    if (!(data.spacing_in > 0.0)) fail(file, "", "distance_in must increase from row to row");
+    const double first_step = distance[1] - distance[0];
+    if (!(first_step > 0.0)) fail(file, "", "distance_in must increase from row to row");
     for (std::size_t i = 1; i < distance.size(); ++i) {
         const double step = distance[i] - distance[i - 1];
-        if (std::abs(step - data.spacing_in) > spacing_relative_tolerance * data.spacing_in + 1e-9) {
+        if (std::abs(step - first_step) > spacing_relative_tolerance * first_step) {
             std::ostringstream msg;
             msg.precision(12);
-            msg << "non-uniform spacing: distance step " << step << " in between rows " << i << " and " << i + 1
-                << " (expected " << data.spacing_in << " in throughout)";
+            msg << "non-uniform spacing: distance step " << step << " in between data rows " << i << " and " << i + 1
+                << " (the first step is " << first_step << " in)";
             fail(file, "", msg.str());
         }
     }
+    // The spacing over the whole file, so printed distances' rounding does not bias it.
+    data.spacing_in = (distance.back() - distance.front()) / static_cast<double>(distance.size() - 1);
     return data;
 }
 
