@@ -1,0 +1,25 @@
+# The obstacle model: NRMM OBS78B obstacle crossing (see README.md).
+add_library(sweep_model_obstacle STATIC
+  src/preprocess.cpp
+  src/obgeom.cpp
+  src/wheel.cpp
+  src/clear.cpp
+  src/forces.cpp
+  src/moveb.cpp
+  src/trailer.cpp
+  src/initial_position.cpp
+  src/crossing.cpp
+  src/params.cpp
+  src/importer_vehicle.cpp
+  src/model.cpp)
+target_include_directories(sweep_model_obstacle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sweep_model_obstacle PUBLIC sweep_model_api Eigen3::Eigen PRIVATE sweep_warnings)
+target_compile_features(sweep_model_obstacle PUBLIC cxx_std_20)
+
+# The NRMM table text writer, `sweep interp` and the obs78b-terrain importer live in table/ (another
+# engineer's library target sweep_obstacle_table); hook them in when present.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/table/CMakeLists.txt)
+  add_subdirectory(table)
+  target_link_libraries(sweep_model_obstacle PUBLIC sweep_obstacle_table)
+  target_compile_definitions(sweep_model_obstacle PRIVATE SWEEP_HAVE_OBSTACLE_TABLE=1)
+endif()

@@ -1,0 +1,24 @@
+// CLEAR [L2914-3149]: minimum vertical clearance between the vehicle bottom profile (and the hitch)
+// and the obstacle polyline at the current position (ALGORITHM.md Sec. 7). Negative = interference.
+#pragma once
+
+#include "models/obstacle/geometry.hpp"
+#include "models/obstacle/state.hpp"
+#include "models/obstacle/vehicle.hpp"
+
+namespace sweep::obstacle {
+
+struct Clearance {
+    double clearance_in = 0.0;  // MINCLR
+    // IDX of the listing: N = obstacle breakpoint N (1..10), 10000*N = unit-1 bottom point N,
+    // 100*N = unit-2 bottom point N, 1111 = hitch.
+    int where = 1;
+};
+
+// Throws std::runtime_error("CLERR ...") when a trailer point cannot be bracketed (unordered input).
+Clearance clear(const Vehicle& vehicle, const Geometry& geometry, const State& state);
+
+// Height of the obstacle polyline (extrapolated beyond its ends) at x.
+double obstacle_height(const Geometry& geometry, double x);
+
+}  // namespace sweep::obstacle

@@ -1,0 +1,102 @@
+// EQSOL: Powell's 1970 hybrid method (Harwell NS01A) as used by FORCES and MOVEB, mapped onto
+// Eigen's HybridNonLinearSolver (MINPACK hybrj) as ALGORITHM.md Sec. 10.4 recommends:
+//   * stop as soon as sum f^2 <= ACC after ANY function call (NS01A's only success test), by a
+//     functor that records the point and asks the solver to stop;
+//   * forward-difference Jacobian with the absolute step DSTEP (NS01A), computed in df();
+//   * at most MAXFUN calls, counting the difference probes (NS01A and hybrd both count them);
+//   * no variable scaling (diag = 1); the first step bound is DMAX (factor = DMAX / |x0|);
+//   * on failure the best point seen is returned, with the status (NS01A returned no flag).
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/NonLinearOptimization>
+
+namespace sweep::obstacle {
+
+struct EqsolSettings {
+    double dstep = 0.001;  // DSTEP: absolute finite-difference step
+    double dmax = 100.0;   // DMAX: step bound
+    double acc = 1.0;      // ACC: success when sum f^2 <= acc
+    int maxfun = 500;      // MAXFUN
+};
+
+enum class EqsolStatus { converged, too_many_calls, no_progress, non_finite };
+
+struct EqsolResult {
+    Eigen::VectorXd x, f;
+    double ssq = std::numeric_limits<double>::infinity();
+    int calls = 0;
+    EqsolStatus status = EqsolStatus::no_progress;
+};
+
+// `residual(x, f)` fills f (same size as x). It may be called many times; it must be pure.
+template <class Residual>
+EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& settings) {
+    struct Functor {
+        Residual& residual;
+        const EqsolSettings& settings;
+        EqsolResult best;
+        bool done = false;
+        bool non_finite = false;
+
+        int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) {
+            ++best.calls;
+            residual(x, f);
+            const double ssq = f.squaredNorm();
+            if (!std::isfinite(ssq)) {
+                non_finite = true;
+                f.setConstant(1e30);  // keep the solver away from this point
+                return best.calls >= settings.maxfun ? -1 : 0;
+            }
+            if (ssq < best.ssq) {
+                best.ssq = ssq;
+                best.x = x;
+                best.f = f;
+            }
+            if (ssq <= settings.acc) {
+                done = true;
+                return -1;
+            }
+            return best.calls >= settings.maxfun ? -1 : 0;
+        }
+        int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) {
+            Eigen::VectorXd f0(x.size()), f1(x.size()), xp = x;
+            if ((*this)(x, f0) < 0) return -1;
+            for (Eigen::Index j = 0; j < x.size(); ++j) {
+                xp[j] = x[j] + settings.dstep;
+                if ((*this)(xp, f1) < 0) return -1;
+                jac.col(j) = (f1 - f0) / settings.dstep;
+                xp[j] = x[j];
+            }
+            return 0;
+        }
+    } functor{residual, settings, {}};
+
+    const Eigen::Index n = x0.size();
+    Eigen::HybridNonLinearSolver<Functor> solver(functor);
+    solver.useExternalScaling = true;
+    solver.diag.setOnes(n);
+    solver.parameters.maxfev = settings.maxfun;
+    solver.parameters.xtol = 1e-14;
+    solver.parameters.factor = settings.dmax / std::max(x0.norm(), 1.0);
+    Eigen::VectorXd x = x0;
+    auto status = solver.solveInit(x);
+    while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
+
+    EqsolResult out = std::move(functor.best);
+    if (out.x.size() == 0) {  // nothing finite was ever seen
+        out.x = x0;
+        out.f = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+        out.status = EqsolStatus::non_finite;
+        return out;
+    }
+    if (functor.done) out.status = EqsolStatus::converged;
+    else if (out.calls >= settings.maxfun) out.status = EqsolStatus::too_many_calls;
+    else out.status = functor.non_finite ? EqsolStatus::non_finite : EqsolStatus::no_progress;
+    return out;
+}
+
+}  // namespace sweep::obstacle

@@ -1,0 +1,168 @@
+// The obstacle loop body of OBS78B [L2185-2520] (ALGORITHM.md Sec. 4.3-4.6, 11).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "models/obstacle/clear.hpp"
+#include "models/obstacle/crossing.hpp"
+#include "models/obstacle/forces.hpp"
+#include "models/obstacle/moveb.hpp"
+#include "sweep/units.hpp"
+
+namespace sweep::obstacle {
+namespace {
+
+EqsolSettings forces_settings(const Options& o) {
+    EqsolSettings s;  // DSTEP = .001, DMAX = 100., ACC = 1., MAXFUN = 500 (U21)
+    if (o.tolerance == ToleranceMode::tight) {
+        s.acc = 1e-8;
+        s.dstep = 1e-6;
+        s.maxfun = 2000;
+    }
+    return s;
+}
+
+EqsolSettings moveb_settings(const Options& o, double step) {
+    EqsolSettings s;
+    s.dstep = 0.001;
+    s.dmax = o.moveb_dmax;  // U13
+    s.acc = 0.1 * step;     // U13: sum ELEV^2 <= 0.1*STEP
+    s.maxfun = 500;
+    if (o.tolerance == ToleranceMode::tight) {
+        s.acc = 1e-14;
+        s.dstep = 1e-7;
+        s.maxfun = 2000;
+    }
+    return s;
+}
+
+std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, format, a, b, c);
+    return buffer;
+}
+
+bool finite_state(const State& s) {
+    return std::isfinite(s.x_cg[0]) && std::isfinite(s.z_cg[0]) && std::isfinite(s.pitch[0]) &&
+           std::isfinite(s.x_hitch) && std::isfinite(s.z_hitch);
+}
+
+}  // namespace
+
+CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& obstacle_in, double grade_percent,
+                     const Options& o, bool want_history, const std::function<bool()>& expired) {
+    CrossingResult out;
+    const double slope = std::atan(grade_percent / 100.0);
+    const double face = std::fabs(180.0 - obstacle_in.approach_angle_deg) * units::deg_to_rad;
+    // Sec. 4.3 (U20): |SLOPE| + |180 - OBAA| must stay strictly below vertical.
+    if (!(std::fabs(slope) + face < 0.5 * units::pi)) {
+        out.flag = RowFlag::beyond_vertical;
+        out.clrmin_in = out.foomax_lb = out.foo_lb = std::nan("");
+        out.message = fmt("OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL: approach angle %.3f deg, grade %.3f %%",
+                          obstacle_in.approach_angle_deg, grade_percent);
+        return out;
+    }
+    Obstacle ob = obstacle_in;
+    if (180.0 - ob.approach_angle_deg < 0.0) ob.height_in = -std::fabs(ob.height_in);  // ditch: negative
+    const Geometry g = obgeom(v, ob, slope, {o.ditch_bottom_check, o.angle_snap});
+    if (g.flat) out.flag = RowFlag::flat;
+    out.step_in = g.step_in;
+
+    std::array<double, support_slots> crr{};
+    for (int i = 0; i < 3; ++i) crr[i] = terrain.rolling_resistance[i];
+
+    State s = initial_position(v, g, o);
+    ForceUnknowns xn{};
+    xn[0] = crr[0];  // RTOW(1): overwritten by FORCES (D2)
+    for (int i = 0; i < v.support_count; ++i)  // D3
+        xn[i + 1] = v.load_lb[i] + (v.payload1_lb + v.payload2_lb) / v.support_count;
+    xn[4] = 0.0;
+    xn[5] = v.tongue_weight_lb;
+
+    out.clrmin_in = o.clrmin_start_in;
+    out.foomax_lb = 0.0;
+    double foo_sum = 0.0;
+    if (want_history) out.history.emplace();
+    const EqsolSettings fset = forces_settings(o);
+    const EqsolSettings mset = moveb_settings(o, g.step_in);
+    const double exit_x = g.hub[front].hx[breakpoints - 1];  // U18: HX(1,10)
+
+    int iloc = 0;
+    do {
+        if (expired && expired()) {
+            out.failure = CrossingResult::Failure::timeout;
+            out.message = fmt("time budget exhausted at position %.0f (front wheel x = %.2f in of %.2f in)", iloc,
+                              s.x_wheel[0][0], exit_x);
+            return out;
+        }
+        if (iloc >= o.max_positions) {
+            out.failure = CrossingResult::Failure::too_many_positions;
+            out.message = fmt("more than %.0f positions (STEP = %.4f in, front wheel x = %.2f in)", o.max_positions,
+                              g.step_in, s.x_wheel[0][0]);
+            return out;
+        }
+        ++iloc;
+        const Clearance c = clear(v, g, s);
+        if (c.clearance_in < out.clrmin_in) {
+            out.clrmin_in = c.clearance_in;
+            out.clrmin_where = c.where;
+            out.clrmin_position = iloc;
+        }
+        const ForcesResult f = forces(v, s, crr, xn, fset);
+        xn = f.xn;
+        out.last_forces_ssq = f.ssq;
+        out.max_forces_ssq = std::max(out.max_forces_ssq, f.ssq);
+        if (!(f.ssq <= o.forces_fail_ssq)) ++out.forces_failures;
+        double fsum = f.wheels.fsum_lb;
+        if (!std::isfinite(fsum) || !std::isfinite(c.clearance_in)) {
+            out.failure = CrossingResult::Failure::diverged;
+            out.message = fmt("non-finite clearance or tractive force at position %.0f (FSUM = %g, clearance = %g)",
+                              iloc, fsum, c.clearance_in);
+            return out;
+        }
+        if (fsum > out.foomax_lb) {
+            out.foomax_lb = fsum;
+            out.foomax_position = iloc;
+        }
+        if (out.history) {
+            auto& h = *out.history;
+            h.x_cg_in.push_back(s.x_cg[0]);
+            h.z_cg_in.push_back(s.z_cg[0]);
+            h.pitch_rad.push_back(s.pitch[0]);
+            h.clearance_in.push_back(c.clearance_in);
+            h.fsum_lb.push_back(fsum);
+            h.traction_coefficient.push_back(f.xn[0]);
+            for (int i = 0; i < 3; ++i)
+                h.support_normal_force_lb[i].push_back(
+                    i < v.support_count ? f.wheels.normal[i][0] + (v.bogie[i] ? f.wheels.normal[i][1] : 0.0) : 0.0);
+        }
+        if (fsum < 0.0) fsum *= o.raf;  // U1
+        foo_sum += fsum;
+
+        const MovebResult m = moveb(v, g, s, slope, o, mset);
+        out.max_moveb_ssq = std::max(out.max_moveb_ssq, m.ssq);
+        if (!finite_state(s)) {
+            out.failure = CrossingResult::Failure::diverged;
+            out.message = fmt("MOVEB produced a non-finite position after position %.0f (SSQM = %g)", iloc, m.ssq);
+            return out;
+        }
+        if (!(m.ssq <= o.moveb_abort_ssq)) {  // U14: the listing abandons the obstacle (no row)
+            out.moveb_aborted = true;
+            break;
+        }
+    } while (s.x_wheel[0][0] <= exit_x);
+
+    out.positions = iloc;
+    out.foo_lb = foo_sum / iloc;
+    if (out.moveb_aborted || out.forces_failures > 0) {
+        out.flag = RowFlag::solver_failure;
+        out.message = out.moveb_aborted
+                          ? fmt("MOVEB could not place the vehicle: SSQM = %.4g in^2 > %.4g after position %.0f",
+                                out.max_moveb_ssq, o.moveb_abort_ssq, iloc)
+                          : fmt("EQSOL CANNOT SOLVE FORCE & MOMENT EQS. at %.0f positions (max sum f^2 = %.4g lb^2)",
+                                out.forces_failures, out.max_forces_ssq);
+    }
+    return out;
+}
+
+}  // namespace sweep::obstacle

@@ -1,0 +1,169 @@
+// FORCES, CALFUN, NFORCE [L3151-3567] (ALGORITHM.md Sec. 8).
+#include <cmath>
+
+#include "models/obstacle/forces.hpp"
+
+namespace sweep::obstacle {
+namespace {
+
+struct SupportForce {
+    double px = 0.0, pz = 0.0, pm = 0.0;  // force and moment transmitted at the support point
+};
+
+}  // namespace
+
+ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double, support_slots>& crr) {
+    ForceSetup f;
+    f.vehicle = &v;
+    f.rolling_resistance = crr;
+    f.nw = s.nw;
+    for (int i = 0; i < v.support_count; ++i) {
+        for (int j = 0; j < 2; ++j) {
+            f.slope[i][j] = s.slope[i][j];
+            f.sin_slope[i][j] = std::sin(s.slope[i][j]);
+            f.cos_slope[i][j] = std::cos(s.slope[i][j]);
+        }
+        const double pitch = s.pitch[i == trailer_axle ? 1 : 0];
+        f.beam_to_horizontal[i] = s.beam[i] + pitch;  // BETAP = BETA + THETA (U12: trailer uses THETA(2))
+        f.x_arm[i] = s.x_support[i] - s.x_hitch;
+        f.z_arm[i] = s.z_support[i] - s.z_hitch;
+    }
+    for (int k = 0; k < v.unit_count; ++k) {
+        f.cg_x[k] = s.x_cg[k] - s.x_hitch;
+        f.cg_z[k] = s.z_cg[k] - s.z_hitch;
+    }
+    return f;
+}
+
+std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& xn, WheelForces* out) {
+    const Vehicle& v = *f.vehicle;
+    // CALFUN
+    const double ctfr = xn[0];
+    PerWheel<double> fn{}, ctf{}, gamma{}, cosg{};
+    const double fhx = xn[4], fhz = xn[5];
+    for (int i = 0; i < 3; ++i) {
+        fn[i][0] = xn[1 + i];
+        fn[i][1] = 1.0;  // irrelevant: overwritten or multiplied by CTF = 0
+        for (int j = 0; j < 2; ++j) {
+            // TEXT Sec. II.F.2.a; POWERR = BRAKER = 1 (U7)
+            ctf[i][j] = ctfr >= 0.0 ? ctfr * (v.powered[i][j] ? 1.0 : 0.0) : ctfr * (v.braked[i][j] ? 1.0 : 0.0);
+            gamma[i][j] = std::atan(ctf[i][j] - f.rolling_resistance[i]);
+            cosg[i][j] = std::cos(gamma[i][j]);
+        }
+    }
+    // NFORCE
+    std::array<SupportForce, 3> p{};
+    for (int i = 0; i < v.support_count; ++i) {
+        const double rr = v.radius_in[i];  // RR: rolling radius = EFFRAD
+        const double crr = f.rolling_resistance[i];
+        const double sb = std::sin(f.beam_to_horizontal[i]), cb = std::cos(f.beam_to_horizontal[i]);
+        const BogieState nw = f.nw[i];
+        if (!v.bogie[i] || nw == BogieState::spridler) {  // SINGLE (U10: also the spridler substitute)
+            ctf[i][1] = 0.0;
+            double ctr = ctf[i][0] - crr;
+            if (fn[i][0] <= 0.0) ctr = 0.0;  // no traction or resistance on a lifting wheel
+            const double sa = f.sin_slope[i][0], ca = f.cos_slope[i][0];
+            p[i].px = fn[i][0] * (ctr * ca - sa);
+            p[i].pz = fn[i][0] * (ca + ctr * sa);
+            p[i].pm = fn[i][0] * rr * ctf[i][0];  // tractive force shifted to the wheel centre
+        } else if (nw == BogieState::both) {  // BOGIE2: same beam-normal force on both wheels
+            std::array<double, 2> delta{};
+            for (int j = 0; j < 2; ++j) delta[j] = gamma[i][j] + f.beam_to_horizontal[i] - f.slope[i][j];
+            const double force1 = fn[i][0] / cosg[i][0];
+            const double bn = force1 * std::cos(delta[0]);
+            const double bt1 = force1 * std::sin(delta[0]);
+            const double force2 = bn / std::cos(delta[1]);
+            fn[i][1] = force2 * cosg[i][1];
+            const double bt2 = force2 * std::sin(delta[1]);
+            const double btt = bt1 + bt2;
+            p[i].px = -2.0 * bn * sb + btt * cb;
+            p[i].pz = 2.0 * bn * cb + btt * sb;
+            p[i].pm = ctf[i][0] * fn[i][0] * rr + ctf[i][1] * fn[i][1] * rr;
+        } else {  // BOGIE1: wheel j only (the unknown FN(I,1) is that wheel's load)
+            const int j = nw == BogieState::front_only ? 0 : 1;
+            const int k = 1 - j;
+            double bw = 0.5 * v.bogie_width_in[i];
+            const double load = fn[i][0];
+            fn[i][j] = load;
+            fn[i][k] = 0.0;
+            ctf[i][k] = 0.0;
+            if (j == 0) bw = -bw;
+            const double delta = gamma[i][j] + f.beam_to_horizontal[i] - f.slope[i][j];
+            const double force = load <= 0.0 ? load : load / cosg[i][j];
+            const double bn = force * std::cos(delta);
+            const double bt = force * std::sin(delta);
+            p[i].px = -bn * sb + bt * cb;
+            p[i].pz = bn * cb + bt * sb;
+            p[i].pm = ctf[i][j] * load * rr - bn * bw;  // D7/U10: +BN*b/2 for the front wheel
+        }
+    }
+    std::array<double, 6> r{};
+    r[0] = -fhx;                                   // XX  (+ CGFX(1) = 0)
+    r[1] = -fhz + v.cg_force_z_lb[0];              // ZZ
+    r[2] = v.cg_force_z_lb[0] * f.cg_x[0];         // XZM (- CGFX*CGZ = 0, + CGMY = 0)
+    for (int i = 0; i < 2; ++i) {
+        r[0] += p[i].px;
+        r[1] += p[i].pz;
+        r[2] += p[i].pm - p[i].px * f.z_arm[i] + p[i].pz * f.x_arm[i];  // U11
+    }
+    if (v.support_count == 3) {
+        r[3] = p[2].px + fhx;
+        r[4] = p[2].pz + fhz + v.cg_force_z_lb[1];
+        r[5] = p[2].pm - p[2].px * f.z_arm[2] + p[2].pz * f.x_arm[2] + v.cg_force_z_lb[1] * f.cg_x[1];
+    }
+    if (out) {
+        out->normal = fn;
+        out->traction = ctf;
+        out->fsum_lb = 0.0;
+        for (int i = 0; i < v.support_count; ++i)
+            for (int j = 0; j < 2; ++j) out->fsum_lb += fn[i][j] * ctf[i][j];
+    }
+    return r;
+}
+
+ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, support_slots>& crr,
+                    const ForceUnknowns& xn_in, const EqsolSettings& settings) {
+    ForceSetup setup = force_setup(v, s, crr);
+    ForceUnknowns xn = xn_in;
+    for (int i = 0; i < v.support_count; ++i)  // U8: a bogie back on two wheels: halve its guess
+        if (s.nw_previous[i] != BogieState::both && s.nw[i] == BogieState::both) xn[i + 1] *= 0.5;
+    const int neq = v.unit_count == 1 ? 3 : 6;
+    if (neq == 3) xn[3] = xn[4] = xn[5] = 0.0;  // E22
+
+    // Initial traction coefficient: mean of (sin alpha - CRR) over the loaded wheels (D2, U9 "-").
+    int n = 0;
+    double salpha = 0.0;
+    for (int i = 0; i < v.support_count; ++i) {
+        if (s.nw[i] != BogieState::rear_only) { ++n; salpha += setup.sin_slope[i][0] - crr[i]; }
+        if (v.bogie[i] && s.nw[i] != BogieState::front_only) { ++n; salpha += setup.sin_slope[i][1] - crr[i]; }
+    }
+    xn[0] = salpha / n;  // n >= 1: support 1 always has a loaded wheel
+
+    std::array<double, 6> scale{};
+    scale[0] = 1.0;
+    Eigen::VectorXd x0(neq);
+    x0[0] = xn[0];
+    for (int l = 1; l < neq; ++l) {
+        if (xn[l] > -0.01 && xn[l] < 0.01) xn[l] = 0.01;
+        scale[l] = std::pow(10.0, std::trunc(std::log10(std::fabs(xn[l]))));  // IFIX truncates toward 0
+        x0[l] = xn[l] / scale[l];
+    }
+    auto unscale = [&](const Eigen::VectorXd& x) {
+        ForceUnknowns u{};
+        for (int l = 0; l < neq; ++l) u[l] = x[l] * scale[l];
+        return u;
+    };
+    auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& fvec) {
+        const auto r = force_residuals(setup, unscale(x));
+        for (int l = 0; l < neq; ++l) fvec[l] = r[l];
+    };
+    ForcesResult out;
+    out.solver = eqsol(residual, x0, settings);
+    out.xn = unscale(out.solver.x);
+    out.residual = force_residuals(setup, out.xn, &out.wheels);  // CALFUN again at the returned point
+    out.ssq = 0.0;
+    for (int l = 0; l < neq; ++l) out.ssq += out.residual[l] * out.residual[l];
+    return out;
+}
+
+}  // namespace sweep::obstacle

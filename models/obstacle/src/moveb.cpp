@@ -1,0 +1,163 @@
+// MOVEB and ELEVAT [L3568-4240] (ALGORITHM.md Sec. 9.1-9.2).
+#include <cmath>
+
+#include "models/obstacle/atn2.hpp"
+#include "models/obstacle/moveb.hpp"
+
+namespace sweep::obstacle {
+namespace {
+
+inline constexpr double spridler_interference_in = 0.1;  // MOVEB: E < -0.1 -> substitute the spridler
+
+struct Elevat {
+    const Vehicle& v;
+    const Geometry& g;
+    const Options& options;
+    double step = 0.0;
+    double x_prev = 0.0, z_prev = 0.0;  // PXPCG, PZPCG
+    std::array<Polar, 2> support{};     // (RBC1, THETB1), (RBC2, THETB2)
+    std::array<BogieState, 2> nw{};
+    int neql = 3;
+
+    bool free_bogie(int i) const { return v.bogie[i] && nw[i] == BogieState::both; }
+    const HubProfile& single_hub(int i) const {  // U17: the substituted spridler rides profile K=1/2
+        return (nw[i] == BogieState::spridler && !options.spridler_on_support_profile) ? g.hub[front_spridler + i]
+                                                                                       : g.hub[i];
+    }
+
+    // ELEVAT: residuals; with `state`, also every prime-mover position.
+    void operator()(const Eigen::VectorXd& xl, Eigen::VectorXd& elev, State* state) const {
+        State scratch;
+        State& s = state ? *state : scratch;
+        elev[0] = xl[0] - x_prev - std::sqrt(std::fabs(step * step - (xl[1] - z_prev) * (xl[1] - z_prev)));
+        const double thet = xl[2];
+        int beam_slot = 3;
+        for (int i = 0; i < 2; ++i) {
+            double xb = xl[0] + support[i].r * std::cos(support[i].angle + thet);
+            double zb = xl[1] + support[i].r * std::sin(support[i].angle + thet);
+            const double half = 0.5 * v.bogie_width_in[i];
+            // support 1 fills ELEV(2) [and (3)], support 2 the last one or two equations
+            const int first_eq = i == 0 ? 1 : (free_bogie(1) ? neql - 2 : neql - 1);
+            if (free_bogie(i)) {
+                const double beta = xl[beam_slot++];
+                const double ux = std::cos(beta + thet), uz = std::sin(beta + thet);
+                s.x_wheel[i][0] = xb + half * ux; s.z_wheel[i][0] = zb + half * uz;
+                s.x_wheel[i][1] = xb - half * ux; s.z_wheel[i][1] = zb - half * uz;
+                for (int j = 0; j < 2; ++j) {
+                    const Elevation e = wheel3(g.hub[i], s.x_wheel[i][j], s.z_wheel[i][j]);
+                    elev[first_eq + j] = e.elevation_in;
+                    s.element[i][j] = e.element;
+                }
+            } else if (!v.bogie[i] || nw[i] == BogieState::spridler) {
+                const Elevation e = wheel3(single_hub(i), xb, zb);
+                elev[first_eq] = e.elevation_in;
+                s.element[i][0] = e.element;
+                s.x_wheel[i][0] = xb; s.z_wheel[i][0] = zb;
+            } else {  // one wheel at its limit is the support point; back to the pivot afterwards
+                const int j = nw[i] == BogieState::front_only ? 0 : 1;
+                const double limit = j == 0 ? v.limit_up_rad[i] : v.limit_down_rad[i];
+                s.x_wheel[i][j] = xb; s.z_wheel[i][j] = zb;
+                const Elevation e = wheel3(g.hub[i], xb, zb);
+                elev[first_eq] = e.elevation_in;
+                s.element[i][j] = e.element;
+                s.beam[i] = limit;
+                const double sign = j == 0 ? -1.0 : 1.0;
+                xb += sign * half * std::cos(limit + thet);
+                zb += sign * half * std::sin(limit + thet);
+            }
+            s.x_support[i] = xb;
+            s.z_support[i] = zb;
+        }
+    }
+};
+
+}  // namespace
+
+MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, const Options& options,
+                  const EqsolSettings& settings) {
+    MovebResult out;
+    s.nw_previous = s.nw;
+    Elevat el{v, g, options};
+    el.step = g.step_in;
+    el.x_prev = s.x_cg[0];
+    el.z_prev = s.z_cg[0];
+    const double pitch_prev = s.pitch[0];
+    el.nw = {BogieState::both, BogieState::both};  // "upon entry assumes both wheels for all bogies"
+    el.support = {v.to_support[0], v.to_support[1]};
+    Eigen::VectorXd xl = Eigen::VectorXd::Zero(5);
+    el.neql = 3;
+    if (v.bogie[0]) { el.neql = 4; xl[3] = s.beam[0]; }
+    if (v.bogie[1]) { el.neql += 1; xl[el.neql - 1] = s.beam[1]; }
+
+    for (;;) {
+        if (++out.passes > options.max_state_passes) { out.passes_exhausted = true; break; }
+        const int n = el.neql;
+        Eigen::VectorXd x0 = xl.head(n);
+        x0[0] = el.x_prev + g.step_in * std::cos(slope);  // OCR-FIX: "+" (motion is to +x)
+        x0[1] = el.z_prev + g.step_in * std::sin(slope);
+        x0[2] = pitch_prev;  // XL(4..) keep the last solved bogie angles
+        auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& f) { el(x, f, nullptr); };
+        const EqsolResult r = eqsol(residual, x0, settings);
+        out.calls += r.calls;
+        Eigen::VectorXd elev(n);
+        el(r.x, elev, &s);  // re-evaluate at the returned point: sets all positions
+        out.ssq = elev.squaredNorm();
+        xl.head(n) = r.x;
+        s.x_cg[0] = r.x[0]; s.z_cg[0] = r.x[1]; s.pitch[0] = r.x[2];
+        int slot = 3;
+        for (int i = 0; i < 2; ++i)
+            if (el.free_bogie(i)) s.beam[i] = r.x[slot++];
+
+        // bogie-limit state machine (one pass per bogie per solve)
+        bool again = false;
+        for (int i = 0; i < 2; ++i) {
+            if (!el.free_bogie(i)) continue;
+            if (s.beam[i] >= v.limit_up_rad[i]) el.nw[i] = BogieState::front_only;
+            if (s.beam[i] <= v.limit_down_rad[i]) el.nw[i] = BogieState::rear_only;
+            if (el.nw[i] == BogieState::both) continue;
+            const int j = el.nw[i] == BogieState::front_only ? 0 : 1;
+            el.support[i] = v.to_limit_wheel[i][j];
+            s.beam[i] = j == 0 ? v.limit_up_rad[i] : v.limit_down_rad[i];
+            if (i == 0 && el.neql == 5) xl[3] = xl[4];
+            el.neql -= 1;
+            again = true;
+        }
+        if (again) continue;
+        // tracked: a spridler below its hub profile replaces its support
+        if (v.tracked) {
+            for (int i = 0; i < 2; ++i) {
+                if (el.nw[i] == BogieState::spridler) continue;  // already substituted (listing would loop)
+                const int k = front_spridler + i;
+                const double xs = s.x_cg[0] + v.to_support[k].r * std::cos(v.to_support[k].angle + s.pitch[0]);
+                const double zs = s.z_cg[0] + v.to_support[k].r * std::sin(v.to_support[k].angle + s.pitch[0]);
+                if (wheel3(g.hub[k], xs, zs).elevation_in >= -spridler_interference_in) continue;
+                el.support[i] = v.to_support[k];
+                if (el.free_bogie(i)) {
+                    if (i == 0 && el.neql == 5) xl[3] = xl[4];
+                    el.neql -= 1;
+                }
+                el.nw[i] = BogieState::spridler;
+                again = true;
+            }
+            if (again) continue;
+        }
+        break;
+    }
+    s.nw[0] = el.nw[0];
+    s.nw[1] = el.nw[1];
+
+    // surface angles under the loaded wheels (WHEEL1 with the IH left by ELEVAT)
+    for (int i = 0; i < 2; ++i) {
+        const HubProfile& hub = el.single_hub(i);
+        if (s.nw[i] != BogieState::rear_only)
+            s.slope[i][0] = wheel1(hub, g, s.element[i][0], s.x_wheel[i][0], s.z_wheel[i][0], options.angle_snap);
+        if (s.nw[i] != BogieState::front_only && v.bogie[i])
+            s.slope[i][1] = wheel1(g.hub[i], g, s.element[i][1], s.x_wheel[i][1], s.z_wheel[i][1], options.angle_snap);
+    }
+    s.x_hitch = s.x_cg[0] + v.cg_to_hitch.r * std::cos(v.cg_to_hitch.angle + s.pitch[0]);
+    s.z_hitch = s.z_cg[0] + v.cg_to_hitch.r * std::sin(v.cg_to_hitch.angle + s.pitch[0]);
+    if (v.unit_count == 2) place_trailer(v, g, s, options);
+    return out;
+}
+
+}  // namespace sweep::obstacle
