@@ -95,3 +95,31 @@ TEST(TableReader, BadFilesSayWhereAndWhat) {
 
 }  // namespace
 }  // namespace sweep::obstacle_table
+
+namespace sweep::obstacle_table {
+namespace {
+
+TEST(TableReader, AcceptsOtherSpacingAndIdentifiersBesideTheCounts) {
+    // The original's column positions are not known (FORMAT 9073 is lost): any blank-separated
+    // layout reads, numbers without a leading zero included, counts beside their identifiers.
+    const std::string text = "NOHGT 2\nNANG 1\nNWDTH 1\nCLRMIN FOOMAX FOO HOVALS AVALS WVALS\n"
+                             "INCHES POUNDS POUNDS INCHES RADIANS INCHES\n"
+                             "  -.73   1346.9 145.5  33.46 2.48 141.60\n"
+                             " 6.85 1443.9 10.1 3.15 2.48 141.6\n";
+    const LegacyTable t = parse_nrmm_table(text, "t.txt");
+    EXPECT_EQ(t.heights_in, (std::vector<double>{3.15, 33.46}));  // sorted ascending
+    EXPECT_EQ(t.node(0, 0, 0).min_clearance_in, 6.85);
+    EXPECT_EQ(t.node(1, 0, 0).min_clearance_in, -0.73);
+    EXPECT_EQ(t.node(1, 0, 0).line, 6);
+}
+
+TEST(TableReader, AsteriskFieldsAreNodesWithoutAValue) {
+    const std::string text = " NOHGT\n  1\n NANG\n  1\n NWDTH\n  1\n\n CLRMIN FOOMAX FOO HOVALS AVALS WVALS\n"
+                             " ******       1.0       1.0      3.15      1.95      5.88\n";
+    const LegacyTable t = parse_nrmm_table(text, "t.txt");
+    EXPECT_FALSE(t.node(0, 0, 0).has_value);
+    EXPECT_EQ(t.node(0, 0, 0).note, "a value too wide for its field (printed as asterisks)");
+}
+
+}  // namespace
+}  // namespace sweep::obstacle_table
