@@ -131,6 +131,16 @@ SimulationResult simulate(const Params& p, const WheelPaths& path, const RunCont
         w.peak_lb = -std::numeric_limits<double>::infinity();
         w.min_lb = std::numeric_limits<double>::infinity();
     }
+    if (options.want_series) {
+        const auto n = static_cast<std::size_t>(steps / p.output_every_steps + 1);
+        r.series.time_s.reserve(n);
+        r.series.distance_in.reserve(n);
+        r.series.maysmeter_in.reserve(n);
+        for (std::size_t w = 0; w < wheel_count; ++w) {
+            r.series.excitation_in[w].reserve(n);
+            r.series.load_lb[w].reserve(n);
+        }
+    }
     double mays_sum = 0.0, mays_previous = 0.0;  // XMAYSA, XMAYSM
     long long m = 0, pass_total = 0;
     const long long max_passes = p.solver.max_passes;

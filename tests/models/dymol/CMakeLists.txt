@@ -12,7 +12,9 @@ gtest_discover_tests(dymol_unit_tests PROPERTIES LABELS "unit;models")
 
 add_executable(dymol_validation_tests
   reference_cases_test.cpp
+  failure_test.cpp
+  configs_test.cpp
   sanity_test.cpp)
 target_link_libraries(dymol_validation_tests PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings Eigen3::Eigen)
-target_compile_definitions(dymol_validation_tests PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}")
+target_compile_definitions(dymol_validation_tests PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}" SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dymol_validation_tests PROPERTIES LABELS "validation;models")
