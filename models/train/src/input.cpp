@@ -30,9 +30,10 @@ Range between(double min, double max) {
     return r;
 }
 
-std::vector<std::string_view> car_keys(bool allow_type) {
+// A consist entry may name its type; a car type may carry a free-text description.
+std::vector<std::string_view> car_keys(bool consist_entry) {
     std::vector<std::string_view> keys;
-    if (allow_type) keys.push_back("type");
+    keys.push_back(consist_entry ? "type" : "description");
     for (const auto& f : car_fields()) keys.push_back(f.key);
     return keys;
 }

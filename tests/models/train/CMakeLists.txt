@@ -13,7 +13,10 @@ target_link_libraries(train_figure9_test PRIVATE sweep_model_train GTest::gtest_
 target_compile_definitions(train_figure9_test PRIVATE SWEEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(train_figure9_test PROPERTIES LABELS "validation")
 
-add_executable(train_study_test study_test.cpp)
-target_link_libraries(train_study_test PRIVATE sweep_model_train GTest::gtest_main sweep_warnings)
-target_compile_definitions(train_study_test PRIVATE SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(train_study_test PROPERTIES LABELS "models")
+# The example studies, loaded and validated by the engine's own study reader.
+if(TARGET sweep_engine)
+  add_executable(train_study_test study_test.cpp)
+  target_link_libraries(train_study_test PRIVATE sweep_model_train sweep_engine GTest::gtest_main sweep_warnings)
+  target_compile_definitions(train_study_test PRIVATE SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(train_study_test PROPERTIES LABELS "models")
+endif()
