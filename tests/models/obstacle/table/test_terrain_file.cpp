@@ -57,7 +57,13 @@ TEST(TerrainFile, AxesReproduceTheFileOrderUnderCOrderExpansion) {
     const TerrainFile t = parse_terrain_file(sample_text(), "terrain_sample.dat");
     const json fragment = terrain_study_fragment(t, "terrain_sample.dat");
     EXPECT_EQ(fragment.at("model"), "obstacle");
-    EXPECT_EQ(fragment.at("base"), json({{"grade_percent", 0.0}}));
+    EXPECT_EQ(fragment.at("base").at("grade_percent"), 0.0);
+    EXPECT_EQ(fragment.at("base").at("terrain").at("description"),
+              "obstacle axes imported from the OBS78B terrain file terrain_sample.dat (LSIG 3, GRADE 0 %, 72 obstacles: "
+              "3 heights x 8 angles x 3 widths, height fastest); rolling resistance (RTOW) and friction (FMU) per "
+              "assembly are not in a terrain file: OBS78B reads them from its control input, set "
+              "terrain.rolling_resistance and terrain.friction");
+    EXPECT_EQ(fragment.at("base").size(), 2u);
     const json& axes = fragment.at("axes");
     ASSERT_EQ(axes.size(), 3u);
     EXPECT_EQ(axes[0].at("param"), "obstacle.width_in");
