@@ -27,7 +27,7 @@ std::string range_text(const ParameterDecl& d) {
         for (const auto& c : d.choices) s += (s.empty() ? "" : "|") + c;
         return s;
     }
-    Range r{d.minimum, d.maximum};
+    Range r{d.minimum, d.maximum, d.minimum_exclusive, d.maximum_exclusive};
     return d.minimum || d.maximum ? r.describe() : "";
 }
 

@@ -7,13 +7,6 @@
 namespace sweep {
 namespace {
 
-std::string format_number(double v) {
-    std::ostringstream out;
-    out.precision(12);
-    out << v;
-    return out.str();
-}
-
 std::string quote(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -57,6 +50,13 @@ std::string expected(const char* what, const Range& range) {
     return bounds.empty() ? std::string(what) : std::string(what) + " " + bounds;
 }
 }  // namespace
+
+std::string format_number(double v) {
+    std::ostringstream out;
+    out.precision(12);
+    out << v;
+    return out.str();
+}
 
 std::string json_type_name(const nlohmann::json& value) {
     switch (value.type()) {

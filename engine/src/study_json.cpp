@@ -20,11 +20,14 @@ namespace {
 constexpr std::size_t max_ref_depth = 16;
 constexpr std::uint64_t max_axis_values = 100'000'000;
 
-std::string read_text(const fs::path& file, const fs::path& cited_by, const std::string& pointer) {
+// `as_written` is the $ref text when the file is referenced (errors quote what the user wrote).
+std::string read_text(const fs::path& file, const fs::path& cited_by, const std::string& pointer,
+                      const std::string& as_written = "") {
     std::ifstream in(file, std::ios::binary);
-    if (!in) {
+    if (!in || fs::is_directory(file)) {
         if (cited_by.empty()) throw FileInputError(file.string(), "", "cannot open the file (does it exist?)");
-        throw FileInputError(cited_by.string(), pointer, "$ref file \"" + file.string() + "\" cannot be opened (does it exist?)");
+        throw FileInputError(cited_by.string(), pointer,
+                             "cannot open $ref file \"" + as_written + "\" (paths are relative to the citing file)");
     }
     std::ostringstream buffer;
     buffer << in.rdbuf();
@@ -60,10 +63,11 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
             if (!ref->is_string()) {
                 throw FileInputError(file.string(), pointer + "/$ref", "expected a string (a path relative to this file)");
             }
-            const fs::path target = fs::weakly_canonical(file.parent_path() / ref->get<std::string>());
+            const fs::path target = file.parent_path() / ref->get<std::string>();  // as the user would name it
+            const fs::path identity = fs::weakly_canonical(target);
             for (const auto& seen : chain) {
-                if (seen == target) {
-                    throw FileInputError(file.string(), pointer + "/$ref", "$ref cycle through \"" + target.string() + "\"");
+                if (seen == identity) {
+                    throw FileInputError(file.string(), pointer + "/$ref", "$ref cycle: \"" + ref->get<std::string>() + "\" is already being inlined");
                 }
             }
             if (chain.size() >= max_ref_depth) {
@@ -71,8 +75,8 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
             }
             json patch = node;
             patch.erase("$ref");
-            json content = parse_text(read_text(target, file, pointer + "/$ref"), target);
-            chain.push_back(target);
+            json content = parse_text(read_text(target, file, pointer + "/$ref", ref->get<std::string>()), target);
+            chain.push_back(identity);
             origins.push_back({absolute, target});
             inline_refs(content, target, "", absolute, chain, origins);
             chain.pop_back();
@@ -107,7 +111,7 @@ std::vector<json> range_values(const InputView& range) {
     const double stop = required_number(range, "stop");
     const double step = range.number("step", Range{.min = std::nullopt, .max = std::nullopt});
     if (step == 0.0 || (stop - start) * step < 0.0) {
-        range.fail("step", "step " + json(step).dump() + " never reaches stop from start (expected a non-zero step with the sign of stop - start)");
+        range.fail("step", "step " + format_number(step) + " never reaches stop from start (expected a non-zero step with the sign of stop - start)");
     }
     // Inclusive of stop when it lands on the grid (to 1e-9 of a step): 2..14 step 1 gives 13 values.
     const double span = (stop - start) / step;

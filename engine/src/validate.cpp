@@ -23,7 +23,7 @@ std::string type_name(ValueType type) {
     return "any value";
 }
 
-std::string number_text(double v) { return json(v).dump(); }
+std::string number_text(double v) { return format_number(v); }
 
 // Index of the declarations by pattern, and which patterns have declared children.
 class Declarations {
@@ -80,7 +80,7 @@ void check_value(const ParameterDecl& decl, const json& value, const std::string
         if (!value.is_number()) wrong(json_type_name(value));
         const double v = value.get<double>();
         if (decl.type == ValueType::integer && std::floor(v) != v) wrong(number_text(v));
-        Range range{decl.minimum, decl.maximum};
+        Range range{decl.minimum, decl.maximum, decl.minimum_exclusive, decl.maximum_exclusive};
         if (!range.contains(v)) {
             throw InputError(pointer, "value " + number_text(v) + " out of range for \"" + decl.path + "\" (expected " +
                                           type_name(decl.type) + " " + range.describe() +

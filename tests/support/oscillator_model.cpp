@@ -30,7 +30,7 @@ Params parse(const json& input) {
     p.x0_m = in.number_or("x0_m", 0.01);
     p.t_end_s = in.number_or("t_end_s", 1.0, {.min = 0.0, .min_exclusive = true});
     p.dt_s = in.number_or("dt_s", 1e-3, {.min = 0.0, .min_exclusive = true});
-    if (p.dt_s >= p.t_end_s) in.fail("dt_s", "time step must be smaller than t_end_s (" + json(p.t_end_s).dump() + " s)");
+    if (p.dt_s >= p.t_end_s) in.fail("dt_s", "time step must be smaller than t_end_s (" + format_number(p.t_end_s) + " s)");
     p.modes = in.integer_or("modes", 1, {.min = 1, .max = 8});
     p.fail_above_stiffness = in.number_or("fail_above_stiffness", INFINITY);
     p.sleep_s = in.number_or("sleep_s", 0.0, {.min = 0.0});
@@ -55,8 +55,8 @@ public:
 
     const std::vector<ParameterDecl>& parameters() const override {
         static const std::vector<ParameterDecl> decls = {
-            {"mass_kg", ValueType::number, "kg", 1.0, 0.0, std::nullopt, "mass"},
-            {"stiffness_n_per_m", ValueType::number, "N/m", 100.0, 0.0, std::nullopt, "spring stiffness"},
+            {"mass_kg", ValueType::number, "kg", 1.0, 0.0, std::nullopt, "mass", {}, true},
+            {"stiffness_n_per_m", ValueType::number, "N/m", 100.0, 0.0, std::nullopt, "spring stiffness", {}, true},
             {"damping_ratio", ValueType::number, "1", 0.05, 0.0, 0.99, "fraction of critical damping"},
             {"x0_m", ValueType::number, "m", 0.01, std::nullopt, std::nullopt, "initial displacement"},
             {"t_end_s", ValueType::number, "s", 1.0, 0.0, std::nullopt, "end time"},
@@ -93,7 +93,7 @@ public:
     RunResult run(const json& input, const RunContext& context) const override {
         const Params p = parse(input);
         if (p.stiffness_n_per_m > p.fail_above_stiffness) {
-            throw std::runtime_error("stiffness " + json(p.stiffness_n_per_m).dump() + " N/m is above fail_above_stiffness");
+            throw std::runtime_error("stiffness " + format_number(p.stiffness_n_per_m) + " N/m is above fail_above_stiffness");
         }
         RunResult result;
         const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(p.sleep_s);

@@ -26,7 +26,7 @@ TEST(Runner, ExecuteRunCapturesExceptions) {
     const auto bad = sweep::execute_run(*model, plan, 7, {});  // k = 800 > 650
     EXPECT_EQ(bad.status, sweep::RunStatus::failed);
     EXPECT_EQ(bad.result.outcome, sweep::Outcome::error);
-    EXPECT_EQ(bad.result.message, "stiffness 800.0 N/m is above fail_above_stiffness");
+    EXPECT_EQ(bad.result.message, "stiffness 800 N/m is above fail_above_stiffness");
     EXPECT_TRUE(bad.result.scalars.empty());
 }
 
@@ -58,7 +58,7 @@ TEST(Runner, StudyCompletesAroundFailures) {
     const auto table = sweep::read_table(out);
     ASSERT_EQ(table.status.size(), 24u);
     EXPECT_EQ(table.status[7], 1);
-    EXPECT_EQ(table.failure_message[7], "stiffness 800.0 N/m is above fail_above_stiffness");
+    EXPECT_EQ(table.failure_message[7], "stiffness 800 N/m is above fail_above_stiffness");
     EXPECT_TRUE(std::isnan((*table.column("peak_displacement_m"))[7]));
     EXPECT_GT((*table.column("peak_displacement_m"))[0], 0.0);
     fs::remove(out);

@@ -58,7 +58,7 @@ TEST(Study, RefsAreInlinedRelativeToTheCitingFile) {
 
 TEST(Study, MissingRefIsNamed) {
     EXPECT_EQ(error_of(R"({"model": "m", "base": {"v": {"$ref": "nowhere.json"}}})", "/tmp/x/study.json"),
-              "/tmp/x/study.json: /base/v/$ref: $ref file \"/tmp/x/nowhere.json\" cannot be opened (does it exist?)");
+              "/tmp/x/study.json: /base/v/$ref: cannot open $ref file \"nowhere.json\" (paths are relative to the citing file)");
 }
 
 TEST(Study, ShaIsOfTheCanonicalDocument) {

@@ -48,7 +48,7 @@ TEST(Validate, ModelRulesAreCheckedPerAxisValue) {
                            "axes": [{"param": "t_end_s", "values": [1, 2, 0.005]}]})"),
               "s.json: /base/dt_s: time step must be smaller than t_end_s (0.005 s)");
     EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"zip": {"t_end_s": [1, 2], "dt_s": [0.1, 3]}}]})"),
-              "s.json: /axes/0/zip/dt_s/1: time step must be smaller than t_end_s (2.0 s)");
+              "s.json: /axes/0/zip/dt_s/1: time step must be smaller than t_end_s (2 s)");
 }
 
 TEST(Validate, RunLimitNeedsForce) {

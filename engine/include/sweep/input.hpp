@@ -73,6 +73,7 @@ private:
 };
 
 std::string json_type_name(const nlohmann::json& value);
+std::string format_number(double value);  // shortest round-trip text: 2, 0.005, -1.5e-07
 std::string escape_pointer_token(std::string_view token);
 // The closest candidate by edit distance, if it is close enough to be a plausible typo.
 std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);

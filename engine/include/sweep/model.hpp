@@ -38,6 +38,8 @@ struct ParameterDecl {
     std::optional<double> maximum;
     std::string description;
     std::vector<std::string> choices;  // allowed values for strings (empty: any)
+    bool minimum_exclusive = false;    // "> minimum" rather than ">= minimum"
+    bool maximum_exclusive = false;
 };
 
 // One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per

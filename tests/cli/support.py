@@ -1,0 +1,38 @@
+"""Shared helpers for the CLI tests: where the binaries are, temporary folders, running sweep."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+SOURCE_DIR = os.environ.get("SWEEP_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
+TESTBIN = os.environ.get("SWEEP_TESTBIN", os.path.join(SOURCE_DIR, "build", "sweep-testbin"))
+SWEEP = os.environ.get("SWEEP_BIN", os.path.join(SOURCE_DIR, "build", "sweep"))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "scripts"))
+
+
+def run(args, binary=TESTBIN, cwd=None, check=None):
+    """Runs the binary; returns CompletedProcess (text)."""
+    result = subprocess.run([binary] + list(args), cwd=cwd, capture_output=True, text=True, timeout=600)
+    if check is not None and result.returncode != check:
+        raise AssertionError(f"{args}: exit {result.returncode} (expected {check})\nstdout:\n{result.stdout}\nstderr:\n{result.stderr}")
+    return result
+
+
+class TempDirTest(unittest.TestCase):
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory(prefix="sweep-cli-")
+        self.dir = self._tmp.name
+
+    def tearDown(self):
+        self._tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def write_study(self, name, study):
+        path = self.path(name)
+        with open(path, "w") as f:
+            json.dump(study, f, indent=2)
+        return path
