@@ -10,7 +10,26 @@
 namespace sweep::models::train {
 namespace {
 
-std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string in_quotes(std::string_view s) {
+    std::string out;
+    out.reserve(s.size() + 2);
+    out += '"';
+    out += s;
+    out += '"';
+    return out;
+}
+
+// "car 3 (box)": how errors name a car.
+std::string car_label(int index, const std::string& type) {
+    std::string s = "car ";
+    s += std::to_string(index);
+    if (!type.empty()) {
+        s += " (";
+        s += type;
+        s += ')';
+    }
+    return s;
+}
 
 Range at_least(double min) {
     Range r;
@@ -42,8 +61,7 @@ std::vector<std::string_view> car_keys(bool consist_entry) {
 // else the default. Errors name the car: "car 6 (box-empty): value -1 out of range (...)".
 double read_field(const CarField& field, int index, const std::string& type_name,
                   const InputView* overrides, const InputView* type) {
-    const std::string who = "car " + std::to_string(index) +
-                            (type_name.empty() ? std::string() : " (" + type_name + ")");
+    const std::string who = car_label(index, type_name);
     const InputView* source = nullptr;
     if (overrides && overrides->has(field.key)) source = overrides;
     else if (type && type->has(field.key)) source = type;
@@ -144,7 +162,7 @@ Problem parse_problem(const nlohmann::json& input) {
     for (int i = 0; i < n; ++i) {
         const Car& car = problem.cars[i];
         if (has_trucks(problem.dof) && !(car.truck_weight_kips > 0.0)) {
-            const std::string who = "car " + std::to_string(i + 1) + (car.type.empty() ? "" : " (" + car.type + ")");
+            const std::string who = car_label(i + 1, car.type);
             throw InputError(consist[i].json().is_object() && consist[i].has("truck_weight_kips")
                                  ? consist[i].pointer_to("truck_weight_kips")
                                  : consist[i].pointer(),

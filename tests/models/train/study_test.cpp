@@ -69,6 +69,35 @@ TEST(TrainStudies, Figure8StudyReproducesTheImportedDeck) {
     }
 }
 
+TEST(TrainStudies, PerPositionAxesSwapCarTypesAndOverrideOneCar) {
+    // A consist position swept by car type name, another by an object with a per-car override.
+    const std::string text = R"({
+      "name": "per-position", "model": "train",
+      "base": {
+        "car_types": {"tank-loaded": {"$ref": "cars/train-tank-car-loaded.json"},
+                      "box-empty": {"$ref": "cars/train-box-car-empty.json"}},
+        "consist": ["tank-loaded", "tank-loaded", "box-empty"],
+        "impact_speed_mph": 8.0, "impacted_car": 3, "integration": {"t_end_s": 0.1}
+      },
+      "axes": [
+        {"param": "consist[2]", "values": ["box-empty", "tank-loaded"]},
+        {"param": "consist[0]", "values": ["tank-loaded", {"type": "tank-loaded", "weight_kips": 100.0}]}
+      ]
+    })";
+    const auto model = sweep::models::make_train_model();
+    const sweep::Study study = sweep::parse_study(text, configs + "/per-position.json");
+    const sweep::RunPlan plan = sweep::validate_study(study, *model);
+    ASSERT_EQ(plan.run_count(), 4u);
+    std::vector<double> peaks;
+    for (std::uint64_t id = 0; id < plan.run_count(); ++id) {
+        const sweep::RunResult r = model->run(plan.input(id), sweep::RunContext{});
+        ASSERT_TRUE(r.ok()) << r.message;
+        peaks.push_back(scalar(*model, r, "impacted_coupler_peak_buff_force_kips"));
+    }
+    EXPECT_NE(peaks[0], peaks[2]);  // a standing loaded tank car is not an empty box car
+    EXPECT_NE(peaks[0], peaks[1]);  // the heavier first car changes the impact
+}
+
 TEST(TrainStudies, RunsAreDeterministic) {
     const auto model = sweep::models::make_train_model();
     const sweep::Study study = sweep::load_study(configs + "/train-impact-speed-consist.json");
