@@ -1,6 +1,6 @@
 # Tests of the train model (Yin 1980). Labels: unit (force routines, RKGS, input, deck reader),
 # validation (Figure 9 of the report), models (the example study under configs/).
-foreach(name forces rkgs input deck)
+foreach(name forces rkgs input deck simulation)
   add_executable(train_${name}_test ${name}_test.cpp)
   target_link_libraries(train_${name}_test PRIVATE sweep_model_train GTest::gtest_main sweep_warnings)
   target_compile_definitions(train_${name}_test PRIVATE SWEEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
