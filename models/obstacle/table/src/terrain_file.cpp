@@ -16,6 +16,9 @@ constexpr double end_of_file_height = 99999.99;
 constexpr int lsig_single = 2;
 constexpr int lsig_sequence = 3;
 constexpr int lsig_profile = 1;
+constexpr const char* terrain_data_note =
+    "rolling resistance (RTOW) and friction (FMU) per assembly are not in a terrain file: OBS78B reads them from "
+    "its control input, set terrain.rolling_resistance and terrain.friction";
 
 std::vector<std::string> split_lines(std::string_view text) {
     std::vector<std::string> lines;
@@ -190,7 +193,10 @@ json terrain_study_fragment(const TerrainFile& terrain, const std::string& file)
                                            {"obstacle.width_in", w}}}}});
     }
     fragment["description"] = description;
-    fragment["base"] = {{"grade_percent", terrain.grade_percent}};
+    // GRADE is the model's grade_percent. The file has no terrain/vehicle interaction data: say
+    // where it comes from instead, in the model's free-text terrain.description.
+    fragment["base"] = {{"grade_percent", terrain.grade_percent},
+                        {"terrain", {{"description", description + "; " + terrain_data_note}}}};
     return fragment;
 }
 

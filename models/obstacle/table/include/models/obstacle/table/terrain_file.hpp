@@ -46,7 +46,9 @@ struct TerrainFile {
 TerrainFile parse_terrain_file(std::string_view text, const std::string& file);
 
 // The obstacle axes as a study fragment:
-//   {"model": "obstacle", "description": ..., "base": {"grade_percent": GRADE}, "axes": [...]}
+//   {"model": "obstacle", "description": ..., "axes": [...],
+//    "base": {"grade_percent": GRADE, "terrain": {"description": where it came from, and that the
+//             rolling resistance and friction are not in this file}}}
 // A full grid in terrain-file order (height fastest, then angle, then width) becomes three "values"
 // axes, width first (C order: first axis slowest), so the study's run order is the file's order.
 // Any other sequence becomes one "zip" axis holding the three columns in file order.
