@@ -1,1 +1,78 @@
-// placeholder
+// The physics invariants of shared/specs/obstacle/README.md that do not depend on the uncertain
+// M151 inputs: W sin(theta) on a long flank, flat ground, mound/ditch symmetry, 6.85 in clearance.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "models/obstacle/crossing.hpp"
+#include "test_support.hpp"
+
+namespace so = sweep::obstacle;
+
+namespace {
+
+constexpr double deg = 3.14159265358979323846 / 180.0;
+
+so::CrossingResult m151(double h, double a, double w, bool tight, double c = 0.0) {
+    const so::Vehicle v = so::preprocess(obstacle_test::vehicle_input("m151"));
+    so::Options o;
+    if (tight) {
+        o.tolerance = so::ToleranceMode::tight;
+        o.wheel2_halvings = 50;
+    }
+    so::Terrain t;
+    t.rolling_resistance = {c, c, c};
+    return so::cross(v, t, {h, a, w}, 0.0, o);
+}
+
+}  // namespace
+
+// Both axles on one 16 deg flank longer than the wheelbase, no rolling resistance: CTF = tan 16,
+// sum FN = W cos 16, FSUM = W sin 16 = 799.34 lb (Appendix D: 799.3 on these six rows).
+TEST(Invariants, WSinThetaOnALongFlank) {
+    for (double a : {164.0, 196.0})
+        for (double w : {5.88, 29.88, 141.6}) {
+            const so::CrossingResult tight = m151(33.46, a, w, true);
+            EXPECT_NEAR(tight.foomax_lb, 2900.0 * std::sin(16.0 * deg), 1e-3) << a << " deg, " << w << " in";
+            // legacy tolerances: sum f^2 <= 1 lb^2 lets FSUM move by about 1 lb
+            EXPECT_NEAR(m151(33.46, a, w, false).foomax_lb, 2900.0 * std::sin(16.0 * deg), 1.0) << a << ", " << w;
+        }
+}
+
+// Flat ground: FOOMAX = FOO = c W at every position, CLRMIN = the lowest bottom-profile point.
+TEST(Invariants, FlatGround) {
+    const double c = 0.03;
+    const so::CrossingResult r = m151(15.75, 180.0, 29.88, true, c);
+    EXPECT_EQ(r.flag, so::RowFlag::flat);
+    EXPECT_NEAR(r.foomax_lb, c * 2900.0, 1e-4);
+    EXPECT_NEAR(r.foo_lb, c * 2900.0, 1e-4);
+    EXPECT_NEAR(r.clrmin_in, 10.0, 1e-9);  // the 10 in points at x 123 and 20 in
+}
+
+// A wide mound climbed and a wide ditch climbed out of put the vehicle in the same configurations
+// (front axle on the 68 deg face, rear axle on the level below), so FOOMAX agrees up to where the
+// positions fall: STEP = 8.14 in, so the face (36 in long) is sampled at about 4 points and the
+// sampled peak differs by up to ~2 % (measured 1.8 % tight); Appendix D prints 2550.1 vs 2549.8.
+TEST(Invariants, WideMoundAndWideDitchOfTheSameFaceAngle) {
+    const so::CrossingResult mound = m151(33.46, 112.0, 141.6, true), ditch = m151(33.46, 248.0, 141.6, true);
+    EXPECT_NEAR(ditch.foomax_lb / mound.foomax_lb, 1.0, 0.02);
+    const so::CrossingResult mound16 = m151(33.46, 164.0, 141.6, true), ditch16 = m151(33.46, 196.0, 141.6, true);
+    EXPECT_NEAR(ditch16.foomax_lb, mound16.foomax_lb, 1e-3);
+}
+
+// CLRMIN = 10.00 - 3.15 = 6.85 in for every steep 3.15 in mound: the 10 in point 10 in ahead of
+// the front axle passes over the plateau while the wheels are still on the flat.
+TEST(Invariants, M151ClearsSteepLowMoundsBy685) {
+    for (double a : {112.0, 142.0, 154.0})
+        for (double w : {5.88, 29.88, 141.6}) EXPECT_NEAR(m151(3.15, a, w, false).clrmin_in, 6.85, 0.005) << a << ", " << w;
+}
+
+// A symmetric crossing without rolling resistance: the climb and the descent nearly cancel, so FOO
+// is about (1 - RAF)/2 of the mean |FSUM| and positive with RAF = 0.5 (Appendix D: +90 to +123 lb).
+TEST(Invariants, FooIsPositiveWithRafOneHalf) {
+    for (double w : {5.88, 29.88, 141.6}) {
+        const so::CrossingResult r = m151(33.46, 164.0, w, false);
+        EXPECT_GT(r.foo_lb, 50.0);
+        EXPECT_LT(r.foo_lb, 150.0);
+    }
+}
