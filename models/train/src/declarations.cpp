@@ -9,8 +9,9 @@ namespace sweep::models::train {
 namespace {
 
 ParameterDecl number(std::string path, std::string unit, json fallback, std::optional<double> min,
-                     std::optional<double> max, std::string description) {
+                     std::optional<double> max, std::string description, bool min_exclusive = false) {
     ParameterDecl d;
+    d.minimum_exclusive = min_exclusive;
     d.path = std::move(path);
     d.type = ValueType::number;
     d.unit = std::move(unit);
@@ -36,14 +37,13 @@ const std::vector<ParameterDecl>& train_parameters() {
                      {}});
         d.push_back({"consist[]", ValueType::any, "", nullptr, std::nullopt, std::nullopt,
                      "one car: a car type name, or an object with an optional \"type\" and per-car fields", {}});
-        d.push_back({"consist[].type", ValueType::string, "", nullptr, std::nullopt, std::nullopt,
-                     "car type name (a key of car_types)", {}});
+        d.push_back({"consist[].type", ValueType::string, "", "", std::nullopt, std::nullopt,
+                     "car type name (a key of car_types); empty or absent: the object gives every field itself", {}});
         for (const auto& f : car_fields()) {
             json fallback = f.fallback ? json(*f.fallback) : json(nullptr);
             d.push_back(number("consist[]." + std::string(f.key), std::string(f.unit), fallback, f.range.min,
                                f.range.max,
-                               std::string(f.fortran) + ": " + std::string(f.description) +
-                                   (f.range.min_exclusive ? " (must be > 0)" : "")));
+                               std::string(f.fortran) + ": " + std::string(f.description), f.range.min_exclusive));
         }
         d.push_back(number("impact_speed_mph", "mph", nullptr, 0.0, std::nullopt,
                            "SPEED: speed of cars 1..impacted_car-1 toward the standing cars"));
@@ -72,12 +72,13 @@ const std::vector<ParameterDecl>& train_parameters() {
         d.push_back(number("integration.t_end_s", "s", 0.8, std::nullopt, std::nullopt,
                            "PRMT(2): final time (> t_start_s)"));
         d.push_back(number("integration.step_s", "s", 0.002, 0.0, std::nullopt,
-                           "PRMT(3): initial increment (> 0); RKGS takes double steps of twice this"));
+                           "PRMT(3): initial increment; RKGS takes double steps of twice this", true));
         d.push_back(number("integration.accuracy", "1", 0.1, 0.0, std::nullopt,
-                           "PRMT(4): upper error bound of the step-doubling test (> 0)"));
+                           "PRMT(4): upper error bound of the step-doubling test", true));
         d.push_back(number("integration.print_step_s", "s", 0.004, 0.0, std::nullopt,
                            "ST1: print interval (>= 2 step_s); also when XCO and SPO advance, so results "
-                           "depend on it as in the original"));
+                           "depend on it as in the original",
+                           true));
         return d;
     }();
     return decls;
