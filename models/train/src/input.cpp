@@ -139,8 +139,6 @@ Problem parse_problem(const nlohmann::json& input) {
             const auto s = options->choice("degrees_of_freedom", dof_choices());
             const auto at = std::find(dof_choices().begin(), dof_choices().end(), s) - dof_choices().begin();
             problem.dof = static_cast<DegreesOfFreedom>(at + 1);
-        } else {
-            problem.dof = DegreesOfFreedom::lading;
         }
         if (options->has("truck_friction")) {
             problem.truck_friction = options->choice("truck_friction", truck_friction_choices()) == "viscous"
@@ -148,8 +146,6 @@ Problem parse_problem(const nlohmann::json& input) {
                                          : TruckFriction::coulomb;
         }
         problem.impacted_end_coupled = options->boolean_or("impacted_end_coupled", false);
-    } else {
-        problem.dof = DegreesOfFreedom::lading;
     }
 
     const nlohmann::json empty = nlohmann::json::object();

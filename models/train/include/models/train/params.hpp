@@ -89,7 +89,7 @@ struct Problem {
     std::vector<Car> cars;                 // NC cars, car 1 first (rightmost, leading the impact)
     double impact_speed_mph = 0;           // SPEED
     int impacted_car = 2;                  // IM (1-based): cars 1..IM-1 move, IM..NC stand
-    DegreesOfFreedom dof = DegreesOfFreedom::body;  // IJK
+    DegreesOfFreedom dof = DegreesOfFreedom::lading;  // IJK (the JSON default)
     TruckFriction truck_friction = TruckFriction::coulomb;  // IT
     bool impacted_end_coupled = false;     // IC != 0 (HCF tests IC > 0)
     Integration integration;
