@@ -18,6 +18,7 @@ struct Elevat {
     std::array<Polar, 2> support{};     // (RBC1, THETB1), (RBC2, THETB2)
     std::array<BogieState, 2> nw{};
     int neql = 3;
+    bool euclidean_step = false;
 
     bool free_bogie(int i) const { return v.bogie[i] && nw[i] == BogieState::both; }
     const HubProfile& single_hub(int i) const {  // U17: the substituted spridler rides profile K=1/2
@@ -29,7 +30,9 @@ struct Elevat {
     void operator()(const Eigen::VectorXd& xl, Eigen::VectorXd& elev, State* state) const {
         State scratch;
         State& s = state ? *state : scratch;
-        elev[0] = xl[0] - x_prev - std::sqrt(std::fabs(step * step - (xl[1] - z_prev) * (xl[1] - z_prev)));
+        const double dx = xl[0] - x_prev, dz = xl[1] - z_prev;
+        // D5/E10: the listing's forward root with ABS (legacy); the TEXT's |CG - CG_prev| = STEP (tight)
+        elev[0] = euclidean_step ? std::hypot(dx, dz) - step : dx - std::sqrt(std::fabs(step * step - dz * dz));
         const double thet = xl[2];
         int beam_slot = 3;
         for (int i = 0; i < 2; ++i) {
@@ -79,6 +82,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     s.nw_previous = s.nw;
     Elevat el{v, g, options};
     el.step = g.step_in;
+    el.euclidean_step = options.tolerance == ToleranceMode::tight;
     el.x_prev = s.x_cg[0];
     el.z_prev = s.z_cg[0];
     const double pitch_prev = s.pitch[0];

@@ -1,6 +1,7 @@
 // The physics invariants of shared/specs/obstacle/README.md that do not depend on the uncertain
 // M151 inputs: W sin(theta) on a long flank, flat ground, mound/ditch symmetry, 6.85 in clearance.
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -50,13 +51,30 @@ TEST(Invariants, FlatGround) {
 }
 
 // A wide mound climbed and a wide ditch climbed out of put the vehicle in the same configurations
-// (front axle on the 68 deg face, rear axle on the level below), so FOOMAX agrees up to where the
-// positions fall: STEP = 8.14 in, so the face (36 in long) is sampled at about 4 points and the
-// sampled peak differs by up to ~2 % (measured 1.8 % tight); Appendix D prints 2550.1 vs 2549.8.
+// (front axle on the 68 deg face, rear axle on the level below), so FSUM as a function of the front
+// wheel's place on the face is the same; only where the positions fall differs (STEP = 8.14 in on a
+// 36 in face). So the two FOOMAX may differ by at most the largest change of FSUM between two
+// consecutive positions while the front axle climbs the face (Appendix D prints 2550.1 vs 2549.8).
 TEST(Invariants, WideMoundAndWideDitchOfTheSameFaceAngle) {
-    const so::CrossingResult mound = m151(33.46, 112.0, 141.6, true), ditch = m151(33.46, 248.0, 141.6, true);
-    EXPECT_NEAR(ditch.foomax_lb / mound.foomax_lb, 1.0, 0.02);
-    const so::CrossingResult mound16 = m151(33.46, 164.0, 141.6, true), ditch16 = m151(33.46, 196.0, 141.6, true);
+    const so::Vehicle v = so::preprocess(obstacle_test::vehicle_input("m151"));
+    so::Options o;
+    o.tolerance = so::ToleranceMode::tight;
+    const so::CrossingResult mound = so::cross(v, {}, {33.46, 112.0, 141.6}, 0.0, o, true);
+    const so::CrossingResult ditch = so::cross(v, {}, {33.46, 248.0, 141.6}, 0.0, o, true);
+    double jump = 0.0;
+    for (const so::CrossingResult* r : {&mound, &ditch}) {
+        const auto& f = r->history->fsum_lb;
+        for (std::size_t k = 1; k < f.size(); ++k)
+            if (std::min(f[k], f[k - 1]) > 0.5 * r->foomax_lb)  // both on the face, not the contact jump
+                jump = std::max(jump, std::fabs(f[k] - f[k - 1]));
+    }
+    EXPECT_GT(jump, 0.0);
+    EXPECT_LE(std::fabs(ditch.foomax_lb - mound.foomax_lb), jump);
+    std::printf("wide 68 deg mound %.1f lb, ditch %.1f lb, largest sample-to-sample change %.1f lb\n", mound.foomax_lb,
+                ditch.foomax_lb, jump);
+    // on 16 deg both axles end up on one long flank, where FSUM is flat: equal to rounding
+    const so::CrossingResult mound16 = so::cross(v, {}, {33.46, 164.0, 141.6}, 0.0, o);
+    const so::CrossingResult ditch16 = so::cross(v, {}, {33.46, 196.0, 141.6}, 0.0, o);
     EXPECT_NEAR(ditch16.foomax_lb, mound16.foomax_lb, 1e-3);
 }
 

@@ -33,6 +33,8 @@ struct EqsolResult {
 };
 
 // `residual(x, f)` fills f (same size as x). It may be called many times; it must be pure.
+inline constexpr int max_restarts = 3;
+
 template <class Residual>
 EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& settings) {
     struct Functor {
@@ -76,15 +78,23 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
     } functor{residual, settings, {}};
 
     const Eigen::Index n = x0.size();
-    Eigen::HybridNonLinearSolver<Functor> solver(functor);
-    solver.useExternalScaling = true;
-    solver.diag.setOnes(n);
-    solver.parameters.maxfev = settings.maxfun;
-    solver.parameters.xtol = 1e-14;
-    solver.parameters.factor = settings.dmax / std::max(x0.norm(), 1.0);
     Eigen::VectorXd x = x0;
-    auto status = solver.solveInit(x);
-    while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
+    // hybrj gives up when its rank-1 updated Jacobian stops making progress; NS01A then recomputes
+    // the Jacobian from scratch at the best point (its "nearby stationary point" branch): restart.
+    for (int attempt = 0; attempt < max_restarts + 1 && !functor.done && functor.best.calls < settings.maxfun; ++attempt) {
+        if (attempt > 0) {
+            if (functor.best.x.size() == 0) break;
+            x = functor.best.x;
+        }
+        Eigen::HybridNonLinearSolver<Functor> solver(functor);
+        solver.useExternalScaling = true;
+        solver.diag.setOnes(n);
+        solver.parameters.maxfev = settings.maxfun - functor.best.calls;
+        solver.parameters.xtol = 1e-14;
+        solver.parameters.factor = settings.dmax / std::max(x.norm(), 1.0);
+        auto status = solver.solveInit(x);
+        while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
+    }
 
     EqsolResult out = std::move(functor.best);
     if (out.x.size() == 0) {  // nothing finite was ever seen
