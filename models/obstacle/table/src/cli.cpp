@@ -24,7 +24,8 @@ constexpr int exit_ok = 0;
 constexpr int exit_usage = 2;
 
 // Parses `args` (the words after the command name); returns an exit code when the command is done.
-std::optional<int> parse(CLI::App& app, const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+std::optional<int> parse(CLI::App& app, const std::string& usage, const std::vector<std::string>& args,
+                         std::ostream& out, std::ostream& err) {
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
     try {
         app.parse(reversed);
@@ -32,8 +33,8 @@ std::optional<int> parse(CLI::App& app, const std::vector<std::string>& args, st
         out << app.help();
         return exit_ok;
     } catch (const CLI::ParseError& e) {
-        err << "sweep " << app.get_name() << ": " << e.what() << "\n"
-            << "usage: sweep " << app.get_name() << " " << app.get_footer() << "\n";
+        err << app.get_name() << ": " << e.what() << "\n"
+            << "usage: " << app.get_name() << " " << usage << "\n";
         return exit_usage;
     }
     return std::nullopt;
@@ -57,12 +58,11 @@ std::string fixed(double v, int decimals) {
 
 int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& services, std::ostream& out,
                    std::ostream& err) {
-    CLI::App app{"Write an obstacle study's results as the legacy NRMM/OBS78B table text", "nrmm-table"};
-    app.footer("OUT.h5 [-o FILE]");
+    CLI::App app{"Write an obstacle study's results as the legacy NRMM/OBS78B table text", "sweep nrmm-table"};
     std::string results_file, output_file;
     app.add_option("OUT.h5", results_file, "results file of an obstacle study")->required();
     app.add_option("-o,--output", output_file, "write the table here (default: standard output)");
-    if (const auto code = parse(app, args, out, err)) return *code;
+    if (const auto code = parse(app, nrmm_table_usage, args, out, err)) return *code;
     if (!services.load_results) throw std::logic_error("nrmm-table: the CLI gave no load_results service");
 
     const ResultsTable results = services.load_results(results_file);
@@ -79,15 +79,14 @@ int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& 
 }
 
 int run_interp(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    CLI::App app{"NRMM's 3-D linear interpolation in an OBS78B obstacle table", "interp"};
-    app.footer("TABLE --height H --angle A --width W");
+    CLI::App app{"NRMM's 3-D linear interpolation in an OBS78B obstacle table", "sweep interp"};
     std::string table_file;
     ObstacleQuery query;
     app.add_option("TABLE", table_file, "NRMM obstacle table text (sweep nrmm-table, or OBS78B's own)")->required();
     app.add_option("--height", query.height_in, "obstacle height, in")->required();
     app.add_option("--angle", query.approach_angle_deg, "approach angle OBAA, deg (180 flat, < 180 mound)")->required();
     app.add_option("--width", query.width_in, "obstacle width, in")->required();
-    if (const auto code = parse(app, args, out, err)) return *code;
+    if (const auto code = parse(app, interp_usage, args, out, err)) return *code;
 
     const LegacyTable table = parse_nrmm_table(read_text(table_file), table_file);
     const InterpolatedValues values = interpolate(table, query, table_file);

@@ -9,12 +9,12 @@ namespace sweep::obstacle_table {
 
 std::vector<sweep::Command> commands() {
     return {
-        {"nrmm-table", "write an obstacle study as the legacy NRMM/OBS78B table text", "OUT.h5 [-o FILE]",
+        {"nrmm-table", "write an obstacle study as the legacy NRMM/OBS78B table text", nrmm_table_usage,
          [](const std::vector<std::string>& args, const CommandServices& services) {
              return run_nrmm_table(args, services, std::cout, std::cerr);
          }},
         {"interp", "3-D linear interpolation in an obstacle table, as NRMM's areal module does",
-         "TABLE --height H --angle A --width W",
+         interp_usage,
          [](const std::vector<std::string>& args, const CommandServices&) {
              return run_interp(args, std::cout, std::cerr);
          }},

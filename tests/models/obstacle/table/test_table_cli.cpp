@@ -73,22 +73,41 @@ TEST(TableCli, InterpWarnsOnStderrWhenItClamps) {
                              ": height 25.00 in is outside the table (10.00 to 20.00 in): clamped to 20.00 in\n");
 }
 
+TEST(TableCli, InterpTakesNegativeNumbersAsValues) {
+    TempDir dir;
+    const fs::path table = dir.path / "t.txt";
+    std::ofstream(table) << test::small_table();
+    std::ostringstream out, err;
+    EXPECT_EQ(run_interp({table.string(), "--height", "10", "--angle", "114.59155903", "--width", "-5"}, out, err), 0);
+    EXPECT_EQ(out.str(), "CLRMIN 1.00 in\nFOOMAX 300.0 lb\nFOO 7.0 lb\n");
+    EXPECT_NE(err.str().find("width -5.00 in is outside the table"), std::string::npos) << err.str();
+}
+
 TEST(TableCli, UsageErrorsReturnTwo) {
+    // The first line is CLI11's own wording; the usage line is ours.
     std::ostringstream out, err;
     EXPECT_EQ(run_interp({"t.txt", "--height", "3", "--angle", "112"}, out, err), 2);
-    EXPECT_NE(err.str().find("--width is required"), std::string::npos) << err.str();
-    EXPECT_NE(err.str().find("usage: sweep interp TABLE --height H --angle A --width W"), std::string::npos);
+    EXPECT_EQ(err.str(), "sweep interp: --width is required\n"
+                         "usage: sweep interp TABLE --height H --angle A --width W\n");
 
     std::ostringstream out2, err2;
     EXPECT_EQ(run_interp({"t.txt", "--height", "high", "--angle", "112", "--width", "1"}, out2, err2), 2);
+    EXPECT_EQ(err2.str(), "sweep interp: Could not convert: --height = high\n"
+                          "usage: sweep interp TABLE --height H --angle A --width W\n");
 
     std::ostringstream out3, err3;
     EXPECT_EQ(run_nrmm_table({}, CommandServices{}, out3, err3), 2);
-    EXPECT_NE(err3.str().find("OUT.h5 is required"), std::string::npos) << err3.str();
+    EXPECT_EQ(err3.str(), "sweep nrmm-table: OUT.h5 is required\nusage: sweep nrmm-table OUT.h5 [-o FILE]\n");
 
     std::ostringstream out4, err4;
-    EXPECT_EQ(run_interp({"--help"}, out4, err4), 0);
-    EXPECT_NE(out4.str().find("--height"), std::string::npos);
+    EXPECT_EQ(run_nrmm_table({"a.h5", "--bogus"}, CommandServices{}, out4, err4), 2);
+    EXPECT_EQ(err4.str(), "sweep nrmm-table: The following argument was not expected: --bogus\n"
+                          "usage: sweep nrmm-table OUT.h5 [-o FILE]\n");
+
+    std::ostringstream out5, err5;
+    EXPECT_EQ(run_interp({"--help"}, out5, err5), 0);
+    EXPECT_NE(out5.str().find("Usage: sweep interp [OPTIONS] TABLE"), std::string::npos) << out5.str();
+    EXPECT_NE(out5.str().find("--height FLOAT REQUIRED"), std::string::npos);
 }
 
 TEST(TableCli, InterpOnAMissingFile) {
