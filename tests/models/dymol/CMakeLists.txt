@@ -25,3 +25,17 @@ add_executable(dymol_configs_test configs_test.cpp)
 target_link_libraries(dymol_configs_test PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings)
 target_compile_definitions(dymol_configs_test PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}" SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dymol_configs_test PROPERTIES LABELS "models")
+
+# Every public header compiles on its own (HighFive's rule): one translation unit per header.
+file(GLOB dymol_public_headers RELATIVE "${PROJECT_SOURCE_DIR}/models/dymol/include"
+     "${PROJECT_SOURCE_DIR}/models/dymol/include/models/dymol/*.hpp")
+set(dymol_header_sources "")
+foreach(header IN LISTS dymol_public_headers)
+  string(MAKE_C_IDENTIFIER "${header}" stem)
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.cpp")
+  file(CONFIGURE OUTPUT "${source}" CONTENT "#include \"${header}\"\n")
+  list(APPEND dymol_header_sources "${source}")
+endforeach()
+add_library(dymol_header_check OBJECT ${dymol_header_sources})
+target_link_libraries(dymol_header_check PRIVATE sweep_model_dymol sweep_warnings)
+add_dependencies(dymol_unit_tests dymol_header_check)
