@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -162,7 +163,9 @@ TEST(TrainSimulation, SeriesOnlyWhenAskedAndShapedPrintByCar) {
     EXPECT_EQ(sizes["coupler_force_kips"], 66u);
     EXPECT_EQ(sizes.count("front_truck_x_in"), 0u);  // no truck states with IJK = 2
     for (const auto& s : r.series) {
-        if (model->series()[s.series].name == "coupler_force_kips") EXPECT_NEAR(s.values[10 * 6 + 4], -1059.8, 0.05);
+        if (model->series()[s.series].name == "coupler_force_kips") {
+            EXPECT_NEAR(s.values[10 * 6 + 4], -1059.8, 0.05);  // P(6) at the last print, T = 0.040
+        }
     }
 }
 
