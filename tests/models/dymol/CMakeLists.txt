@@ -8,7 +8,7 @@ add_executable(dymol_unit_tests
   input_test.cpp
   card_deck_test.cpp
   failure_test.cpp)
-target_link_libraries(dymol_unit_tests PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings)
+target_link_libraries(dymol_unit_tests PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings HDF5::HDF5)
 target_compile_definitions(dymol_unit_tests PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}")
 gtest_discover_tests(dymol_unit_tests PROPERTIES LABELS "unit")
 

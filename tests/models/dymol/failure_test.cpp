@@ -42,4 +42,32 @@ TEST(DymolFailure, ExpiredDeadlineIsTimeout) {
     EXPECT_EQ(r.message, "time budget exceeded at step 256 of 1498");
 }
 
+TEST(DymolRunLength, TimeLimitAndProfileEndBothStopTheRun) {
+    const auto model = sweep::models::make_dymol_model();
+    auto input = crossing_at(30.0, 0.5);
+    input["time_limit_s"] = 0.5;  // H = 0.5/528 s: ITIME = INT(0.5/H) = 528, steps 1..527
+    auto out = dymol_test::scalars(model->run(input, {}));
+    EXPECT_EQ(out.at("steps"), 527.0);
+    EXPECT_EQ(out.at("output_steps"), 263.0);
+    EXPECT_DOUBLE_EQ(out.at("time_step_s"), 0.5 / 528.0);
+    input["time_limit_s"] = 10.0;  // the 1500-point profile ends first: 1498 steps
+    input["output_every_steps"] = 3;
+    out = dymol_test::scalars(model->run(input, {}));
+    EXPECT_EQ(out.at("steps"), 1498.0);
+    EXPECT_EQ(out.at("output_steps"), 499.0);
+}
+
+TEST(DymolRunLength, SameInputSameBits) {
+    const auto model = sweep::models::make_dymol_model();
+    const auto input = crossing_at(45.0, 0.5);
+    sweep::RunContext context;
+    context.want_series = true;
+    const auto a = model->run(input, context), b = model->run(input, context);
+    ASSERT_TRUE(a.ok());
+    ASSERT_EQ(a.scalars.size(), b.scalars.size());
+    for (std::size_t i = 0; i < a.scalars.size(); ++i) EXPECT_EQ(a.scalars[i].value, b.scalars[i].value);
+    ASSERT_EQ(a.series.size(), 11u);
+    for (std::size_t i = 0; i < a.series.size(); ++i) EXPECT_EQ(a.series[i].values, b.series[i].values);
+}
+
 }  // namespace

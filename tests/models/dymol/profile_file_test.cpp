@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+
+#include <hdf5.h>
 #include <fstream>
 
 #include "models/dymol/generated_profiles.hpp"
@@ -85,6 +87,22 @@ nlohmann::json measured_input(const fs::path& file) {
     auto input = dymol_test::truck_input();
     input["profile"] = {{"spacing_in", 0.5}, {"measured", {{"file", file.string()}}}};
     return input;
+}
+
+TEST_F(DymolProfileFile, HdfMissingAttributeOrDataset) {
+    ProfileData d{0.5, {0.0, 0.1, 0.2}, {0.0, 0.1, 0.2}};
+    const fs::path file = dir_ / "p.h5";
+    write_profile_hdf5(file, d);
+    const ProfileData ok = read_profile_hdf5(file);
+    EXPECT_EQ(ok.right_in.size(), 3u);
+    // A file without the attribute and with a dataset missing: rewrite it by hand.
+    {
+        const hid_t h5 = H5Fcreate((dir_ / "bare.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        ASSERT_GE(h5, 0);
+        H5Fclose(h5);
+    }
+    EXPECT_EQ(message_of([&] { read_profile_hdf5(dir_ / "bare.h5"); }),
+              (dir_ / "bare.h5").string() + ": /: missing attribute spacing_in (expected a float, in)");
 }
 
 TEST_F(DymolProfileFile, CheckRejectsMissingUnreadableAndMisSpacedFiles) {
