@@ -3,15 +3,31 @@
 #include <fstream>
 #include <iostream>
 
-#include "../src/h5.hpp"
 #include "cli.hpp"
 #include "sweep/error.hpp"
+#include "sweep/journal.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep::cli {
 namespace {
 
+// A study still running or interrupted: what its journal holds.
+void journal_info(const std::filesystem::path& folder) {
+    const JournalSummary j = read_journal(folder);
+    const auto& m = j.manifest;
+    const auto rows = Selection{m.value("run_count", 0ull), m.value("shard_index", 0ull), m.value("shard_count", 1ull)}.rows();
+    std::cout << "journal    " << folder.string() << " (partial: the final file is assembled when every run is done)\n";
+    std::cout << "study      " << m["study"].value("name", std::string()) << " (sha256 " << m.value("study_sha256", std::string()).substr(0, 16)
+              << ")\n";
+    std::cout << "model      " << m.value("model", std::string()) << " " << m.value("model_version", std::string()) << '\n';
+    std::cout << "runs       " << j.durable << " of " << rows << " done (" << j.failed << " failed) in " << j.batches << " batches, "
+              << j.sessions << " sessions; continue with sweep run STUDY --resume\n";
+}
+
 void info(const std::string& path, bool failures) {
+    const std::filesystem::path journal = Journal::folder_for(path);
+    if (std::filesystem::is_directory(path)) return journal_info(path);
+    if (!std::filesystem::exists(path) && std::filesystem::is_directory(journal)) return journal_info(journal);
     const ResultsSummary s = read_summary(path);
     const std::string name = s.study.value("name", std::string());
     std::cout << "study      " << name << " (sha256 " << s.study_sha256.substr(0, 16) << ")\n";

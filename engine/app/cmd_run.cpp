@@ -1,11 +1,14 @@
 // sweep run STUDY.json [-o OUT.h5] [-j N] [--force] [--shard K/N] [--quiet] [--fail-fast]
+#include <chrono>
 #include <csignal>
+#include <optional>
 #include <filesystem>
 #include <iostream>
 
 #include "cli.hpp"
 #include "progress.hpp"
 #include "sweep/error.hpp"
+#include "sweep/journal.hpp"
 #include "sweep/provenance.hpp"
 #include "sweep/results.hpp"
 #include "sweep/runner.hpp"
@@ -33,6 +36,7 @@ struct RunArgs {
     bool resume = false;
     bool quiet = false;
     bool fail_fast = false;
+    bool no_journal = false;
     std::string shard;
     double time_budget_s = 0.0;
 };
@@ -69,16 +73,48 @@ fs::path output_path(const RunArgs& args, const Study& study, const Selection& s
     return out;
 }
 
-void run(const RunArgs& args, Context& context) {
-    if (args.resume) {
-        throw InputError("--resume", "resuming is not available in this build yet (rerun the study, or run the missing shards)");
+// Finished runs wait here until they are written as a journal batch: every 4096 runs, 64 MB of
+// series, or one second, whichever comes first.
+class BatchBuffer {
+public:
+    explicit BatchBuffer(Journal& journal) : journal_(journal) {}
+    void add(RunRecord&& record) {
+        for (const auto& s : record.result.series) bytes_ += s.values.size() * sizeof(double);
+        pending_.push_back(std::move(record));
+        if (pending_.size() >= 4096 || bytes_ >= (64u << 20) || age_s() >= 1.0) flush();
     }
+    void tick() {
+        if (!pending_.empty() && age_s() >= 1.0) flush();
+    }
+    void flush() {
+        journal_.write_batch(std::move(pending_));
+        pending_.clear();
+        bytes_ = 0;
+        last_ = std::chrono::steady_clock::now();
+    }
+
+private:
+    double age_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count(); }
+    Journal& journal_;
+    std::vector<RunRecord> pending_;
+    std::size_t bytes_ = 0;
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+void run(const RunArgs& args, Context& context) {
     const Study study = load_study(args.study);
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model, {.force = args.force});
     const Selection selection = parse_shard(args.shard, plan.run_count());
     const fs::path out = output_path(args, study, selection);
-    if (fs::exists(out) && !args.force) {
+    if (args.resume && args.no_journal) throw InputError("--resume", "cannot resume without a journal (drop --no-journal)");
+    const bool journal_exists = fs::exists(Journal::folder_for(out));
+    if (fs::exists(out) && !args.force && !(args.resume && journal_exists)) {
+        if (args.resume) {
+            std::cerr << "sweep: " << out.string() << ": complete already: nothing to resume\n";
+            context.exit_code = Exit::ok;
+            return;
+        }
         throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
     }
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
@@ -98,24 +134,60 @@ void run(const RunArgs& args, Context& context) {
     provenance["shard"] = std::to_string(selection.shard_index) + "/" + std::to_string(selection.shard_count);
     provenance["started_utc"] = utc_now_iso8601();
 
-    ResultsWriter writer(out, study, *model, plan, selection, provenance);
+    std::optional<Journal> journal;
+    std::optional<BatchBuffer> batches;
+    std::vector<RunRecord> in_memory;  // --no-journal: everything is written once at the end
+    if (args.no_journal) {
+        options.sink = [&](RunRecord&& r) { in_memory.push_back(std::move(r)); };
+    } else {
+        journal.emplace(out, study, *model, plan, selection, args.resume ? Journal::Mode::resume : Journal::Mode::create, args.force,
+                        provenance);
+        batches.emplace(*journal);
+        options.skip_rows = &journal->done();
+        options.sink = [&](RunRecord&& r) { batches->add(std::move(r)); };
+        options.tick = [&] { batches->tick(); };
+        if (journal->done_count() > 0 && !args.quiet) {
+            std::cerr << "sweep: resuming: " << journal->done_count() << " of " << selection.rows() << " runs are done already\n";
+        }
+    }
+
     g_interrupted = false;
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
-    const RunnerSummary summary = run_study(study, *model, plan, writer, options);
+    const RunnerSummary summary = run_study(study, *model, plan, options);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     printer.finish();
-    writer.close({{"finished_utc", utc_now_iso8601()}, {"wall_s", summary.wall_s},
-                  {"interrupted", summary.interrupted ? 1 : 0}});
+    if (batches) batches->flush();
+
+    if (summary.interrupted && journal) {
+        std::cerr << "sweep: interrupted: " << summary.skipped + summary.ok + summary.failed << " of " << selection.rows()
+                  << " runs are safe in " << journal->folder().string() << "; continue with: sweep run " << args.study
+                  << (args.output.empty() ? "" : " -o " + args.output) << (args.shard.empty() ? "" : " --shard " + args.shard)
+                  << " --resume\n";
+        context.exit_code = Exit::interrupted;
+        return;
+    }
+    provenance["finished_utc"] = utc_now_iso8601();
+    provenance["wall_s"] = summary.wall_s;
+    provenance["interrupted"] = summary.interrupted ? 1 : 0;
+    AssembleReport report;
+    if (args.no_journal) {
+        write_part(out, study, *model, plan, selection, std::move(in_memory), provenance, true);
+        report.not_run = summary.not_run;
+    } else {
+        if (journal->sessions() > 1) provenance["sessions"] = canonical_dump(journal->session_provenance());
+        report = assemble(journal->batches(), out, study, *model, plan, selection, provenance, {.allow_missing = true});
+        journal->remove();
+    }
 
     if (!args.quiet) {
-        std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok << " ok, " << summary.failed
-                  << " failed, " << summary.not_run << " not run in " << summary.wall_s << " s on " << summary.threads
-                  << " threads -> " << out.string() << '\n';
+        std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
+                  << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
+                  << summary.threads << " threads -> " << out.string() << '\n';
     }
     if (summary.interrupted) context.exit_code = Exit::interrupted;
-    else if (summary.failed > 0 || summary.not_run > 0) context.exit_code = Exit::some_failed;
+    else if (summary.failed > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;
     else context.exit_code = Exit::ok;
 }
 
@@ -132,6 +204,7 @@ void setup_run(CLI::App& app, Context& context) {
     cmd->add_option("--shard", args->shard, "run only shard K of N: run_id % N == K (e.g. 0/4)");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress or summary on stderr");
     cmd->add_flag("--fail-fast", args->fail_fast, "stop taking new runs after the first failure");
+    cmd->add_flag("--no-journal", args->no_journal, "keep results in memory and write once at the end (not crash-safe)");
     cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)");
     cmd->callback([args, &context] { run(*args, context); });
 }

@@ -259,6 +259,28 @@ std::uint64_t length(hid_t dataset) {
     return total;
 }
 
+void read_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, void* out, const std::string& what) {
+    if (count == 0) return;
+    Handle file_space = select_rows(dataset, first, count, what);
+    hsize_t n[1] = {count};
+    Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
+    check(H5Dread(dataset, native(type), memory_space.id(), file_space.id(), H5P_DEFAULT, out), what + ": reading rows");
+}
+
+std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what) {
+    std::vector<std::string> out;
+    if (count == 0) return out;
+    Handle file_space = select_rows(dataset, first, count, what);
+    hsize_t n[1] = {count};
+    Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
+    Handle type = string_type();
+    std::vector<char*> pointers(count, nullptr);
+    check(H5Dread(dataset, type.id(), memory_space.id(), file_space.id(), H5P_DEFAULT, pointers.data()), what + ": reading strings");
+    for (auto* p : pointers) out.emplace_back(p ? p : "");
+    H5Dvlen_reclaim(type.id(), memory_space.id(), H5P_DEFAULT, pointers.data());
+    return out;
+}
+
 std::vector<double> read_doubles(hid_t dataset, const std::string& what) {
     std::vector<double> values(length(dataset));
     if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what + ": reading");

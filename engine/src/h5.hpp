@@ -75,6 +75,8 @@ void append(hid_t dataset, const std::vector<double>& values, std::uint64_t& len
 void write_string_dataset(hid_t parent, const std::string& name, const std::string& value, const std::string& file);
 
 std::uint64_t length(hid_t dataset);
+void read_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, void* out, const std::string& what);
+std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what);
 std::vector<double> read_doubles(hid_t dataset, const std::string& what);  // any numeric type, converted
 std::vector<std::int64_t> read_int64(hid_t dataset, const std::string& what);
 std::vector<std::string> read_strings(hid_t dataset, const std::string& what);  // vlen string 1-D or scalar

@@ -4,7 +4,10 @@
 #include <exception>
 #include <thread>
 
-#include <tbb/concurrent_queue.h>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -18,6 +21,32 @@ using clock = std::chrono::steady_clock;
 double seconds_since(clock::time_point start) {
     return std::chrono::duration<double>(clock::now() - start).count();
 }
+
+// Producers block when it is full; the consumer can wait with a timeout (for its ticks).
+class BoundedQueue {
+public:
+    explicit BoundedQueue(std::size_t capacity) : capacity_(capacity) {}
+    void push(RunRecord&& record) {
+        std::unique_lock lock(mutex_);
+        not_full_.wait(lock, [&] { return items_.size() < capacity_; });
+        items_.push_back(std::move(record));
+        not_empty_.notify_one();
+    }
+    bool pop_for(RunRecord& out, std::chrono::duration<double> timeout) {
+        std::unique_lock lock(mutex_);
+        if (!not_empty_.wait_for(lock, timeout, [&] { return !items_.empty(); })) return false;
+        out = std::move(items_.front());
+        items_.pop_front();
+        not_full_.notify_one();
+        return true;
+    }
+
+private:
+    std::size_t capacity_;
+    std::mutex mutex_;
+    std::condition_variable not_full_, not_empty_;
+    std::deque<RunRecord> items_;
+};
 
 }  // namespace
 
@@ -56,8 +85,7 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
     return record;
 }
 
-RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& plan, ResultsWriter& writer,
-                        const RunnerOptions& options) {
+RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& plan, const RunnerOptions& options) {
     RunnerSummary summary;
     summary.threads = resolve_threads(options.threads);
     const auto start = clock::now();
@@ -68,8 +96,10 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
 
     std::atomic<std::uint64_t> next_row{0};
     std::atomic<bool> stop{false};
-    tbb::concurrent_bounded_queue<RunRecord> queue;
-    queue.set_capacity(static_cast<std::ptrdiff_t>(std::max<std::size_t>(options.queue_capacity, 1)));
+    BoundedQueue queue(std::max<std::size_t>(options.queue_capacity, 1));
+    const std::vector<bool>* skip = options.skip_rows;
+    std::uint64_t skipped = 0;
+    if (skip) for (std::uint64_t row = 0; row < rows; ++row) skipped += (*skip)[row] ? 1 : 0;
     std::exception_ptr worker_error;
 
     // One task per thread pulling the next row from a shared counter: dynamic scheduling (unequal
@@ -83,6 +113,7 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
                         if (options.interrupt && options.interrupt->load()) break;
                         const std::uint64_t row = next_row.fetch_add(1);
                         if (row >= rows) break;
+                        if (skip && (*skip)[row]) continue;
                         RunContext context;
                         context.want_series = study.want_series;
                         context.deadline = budget_duration.count() > 0 ? clock::now() + budget_duration : clock::time_point::max();
@@ -100,15 +131,27 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
 
     std::exception_ptr writer_error;
     Progress progress;
-    progress.total = rows;
+    progress.total = rows - skipped;
+    auto last_tick = clock::now();
+    const auto tick_interval = std::chrono::duration<double>(options.tick_interval_s);
     for (;;) {
         RunRecord record;
-        queue.pop(record);
+        const bool got = queue.pop_for(record, tick_interval);
+        if (!writer_error && options.tick && clock::now() - last_tick >= tick_interval) {
+            try {
+                options.tick();
+            } catch (...) {
+                writer_error = std::current_exception();
+                stop = true;
+            }
+            last_tick = clock::now();
+        }
+        if (!got) continue;
         if (record.run_id == std::numeric_limits<std::uint64_t>::max()) break;
         if (writer_error) continue;  // drain so the workers never block
         try {
             const bool failed = record.status == RunStatus::failed;
-            writer.add(std::move(record));
+            if (options.sink) options.sink(std::move(record));
             ++progress.done;
             if (failed) {
                 ++progress.failed;
@@ -129,7 +172,8 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
 
     summary.failed = progress.failed;
     summary.ok = progress.done - progress.failed;
-    summary.not_run = rows - progress.done;
+    summary.skipped = skipped;
+    summary.not_run = rows - skipped - progress.done;
     summary.interrupted = summary.not_run > 0 && options.interrupt && options.interrupt->load();
     summary.wall_s = seconds_since(start);
     return summary;

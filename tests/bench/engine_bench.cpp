@@ -59,7 +59,7 @@ void BM_RunInputAndHash(benchmark::State& state) {
 }
 BENCHMARK(BM_RunInputAndHash);
 
-// Whole study of 10^4 runs through the runner and the HDF5 writer; time per run = engine overhead.
+// Whole study of 10^4 runs through the runner and one HDF5 write; time per run = engine overhead.
 void BM_StudyPerRun(benchmark::State& state) {
     const NullModel model;
     const auto study = grid_study(100, 100);
@@ -67,12 +67,13 @@ void BM_StudyPerRun(benchmark::State& state) {
     const fs::path out = fs::temp_directory_path() / ("sweep-engine-bench-" + std::to_string(::getpid()) + ".h5");
     for (auto _ : state) {
         fs::remove(out);
-        sweep::ResultsWriter writer(out, study, model, plan, {plan.run_count(), 0, 1}, {});
+        std::vector<sweep::RunRecord> records;
         sweep::RunnerOptions options;
         options.threads = static_cast<unsigned>(state.range(0));
         options.selection = {plan.run_count(), 0, 1};
-        benchmark::DoNotOptimize(sweep::run_study(study, model, plan, writer, options));
-        writer.close({});
+        options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
+        benchmark::DoNotOptimize(sweep::run_study(study, model, plan, options));
+        sweep::write_part(out, study, model, plan, options.selection, std::move(records), {}, true);
     }
     fs::remove(out);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(plan.run_count()));

@@ -191,22 +191,30 @@ class GridStudy(TempDirTest):
         # a sanity bound only (the figure itself is measured by scripts/bench)
         self.assertLess(elapsed, 5.0)
 
-    def test_interrupt_stops_cleanly_with_exit_3(self):
-        study = self.write_study("slow.json", {"model": "oscillator", "base": {"sleep_s": 0.2},
-                                               "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.1, "num": 40}}]})
+    def test_interrupt_keeps_the_journal_and_resume_completes(self):
+        study = self.write_study("slow.json", {"model": "oscillator", "base": {"sleep_s": 0.1},
+                                               "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.1, "num": 20}}]})
         out = self.path("slow.h5")
         process = subprocess.Popen([TESTBIN, "run", study, "-o", out, "-j", "1", "-q"], stderr=subprocess.PIPE, text=True)
-        time.sleep(1.0)
+        time.sleep(0.8)
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
         self.assertEqual(process.returncode, 3, stderr)
-        df = sweep_results.load(out)
-        done = df[df["status"] == 0]
-        self.assertGreater(len(done), 0)
-        self.assertGreater((df["status"] == 2).sum(), 0)
-        self.assertTrue(done["peak_displacement_m"].notna().all())  # what was computed is kept
-        self.assertEqual(list(done["run_id"]), list(range(len(done))))
-
+        self.assertIn("--resume", stderr)
+        self.assertFalse(os.path.exists(out), "the final file appears only complete")
+        info = run(["info", out], check=0).stdout
+        self.assertRegex(info, r"runs       \d+ of 20 done \(0 failed\)")
+        done = int(info.split("runs       ")[1].split(" ")[0])
+        self.assertGreater(done, 0)
+        resumed = run(["run", study, "-o", out, "-j", "2", "-q", "--resume"], check=0)
+        self.assertEqual(resumed.stderr, "")
+        self.assertFalse(os.path.exists(out + ".partial"))
+        run(["run", study, "-o", self.path("direct.h5"), "-j", "2", "-q", "--no-journal"], check=0)
+        self.assertEqual(data_columns(out), data_columns(self.path("direct.h5")))
+        with h5py.File(out, "r") as f:
+            self.assertIn("sessions", f["provenance"].attrs)  # both invocations are on record
+        again = run(["run", study, "-o", out, "--resume"], check=0)
+        self.assertIn("complete already: nothing to resume", again.stderr)
 
 if __name__ == "__main__":
     unittest.main()

@@ -46,12 +46,13 @@ TEST(Runner, StudyCompletesAroundFailures) {
     const auto study = sweep::parse_study(k_study, "s.json");
     const auto plan = sweep::validate_study(study, *model);
     const fs::path out = fs::temp_directory_path() / ("sweep-runner-" + std::to_string(::getpid()) + ".h5");
-    sweep::ResultsWriter writer(out, study, *model, plan, {plan.run_count(), 0, 1}, {});
+    std::vector<sweep::RunRecord> records;
     sweep::RunnerOptions options;
     options.threads = 2;
     options.selection = {plan.run_count(), 0, 1};
-    const auto summary = sweep::run_study(study, *model, plan, writer, options);
-    writer.close({});
+    options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
+    const auto summary = sweep::run_study(study, *model, plan, options);
+    sweep::write_part(out, study, *model, plan, options.selection, std::move(records), {}, true);
     EXPECT_EQ(summary.failed, 6u);  // k = 700, 800 for each of 3 masses
     EXPECT_EQ(summary.ok, 18u);
     EXPECT_EQ(summary.not_run, 0u);

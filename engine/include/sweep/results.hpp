@@ -1,5 +1,5 @@
-// Results files (design.md §3): the writer the runner feeds, and the reader `info`, `export` and
-// model commands use. The writer is used by exactly one thread.
+// Results files (design.md §3): writing parts, assembling them into complete files, and reading
+// them back for `info`, `export`, `merge` and model commands. One thread at a time uses HDF5.
 #pragma once
 
 #include <cstdint>
@@ -40,25 +40,31 @@ struct RunRecord {
     RunResult result;
 };
 
-class ResultsWriter {
-public:
-    // Writes to a temporary file beside `path`; close() renames it into place, so `path` only ever
-    // appears complete.
-    ResultsWriter(std::filesystem::path path, const Study& study, const Model& model, const RunPlan& plan,
-                  Selection selection, nlohmann::json provenance);
-    ~ResultsWriter();  // an unclosed writer removes its temporary file
-    ResultsWriter(const ResultsWriter&) = delete;
-    ResultsWriter& operator=(const ResultsWriter&) = delete;
+// Writes finished runs as one results file, atomically (temporary name, fsync, rename). With
+// `fill_selection`, every run of the selection gets a row (absent ones as not run) and the file is
+// complete; without, it is a journal batch holding just these runs.
+void write_part(const std::filesystem::path& path, const Study& study, const Model& model, const RunPlan& plan,
+                const Selection& selection, std::vector<RunRecord> records, const nlohmann::json& provenance,
+                bool fill_selection);
 
-    void add(RunRecord&& record);
-    // Flushes every row (rows never added are stored as not run), writes /failures, /tables and the
-    // final provenance attributes, then renames into place.
-    void close(const nlohmann::json& final_provenance);
-
-private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
+struct AssembleOptions {
+    bool allow_missing = false;         // runs in no part become "not run" rows instead of an error
+    bool keep_part_provenance = false;  // /provenance/parts/<k>: each part's provenance (merge)
 };
+
+struct AssembleReport {
+    std::uint64_t rows = 0;
+    std::uint64_t not_run = 0;
+    std::vector<std::uint64_t> missing;    // run_ids in no part
+    std::vector<std::uint64_t> duplicate;  // run_ids in more than one part
+};
+
+// Combines parts (journal batches, shard files) of one study into a complete file for `selection`.
+// Refuses parts of another study (sha256) or model version, and duplicate run_ids; missing run_ids
+// too unless allowed. Streams block by block: memory stays flat.
+AssembleReport assemble(const std::vector<std::filesystem::path>& parts, const std::filesystem::path& out, const Study& study,
+                        const Model& model, const RunPlan& plan, const Selection& selection,
+                        const nlohmann::json& provenance, const AssembleOptions& options);
 
 // A column of /runs with its attributes.
 struct ColumnInfo {

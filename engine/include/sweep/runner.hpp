@@ -1,5 +1,6 @@
-// Executes a study's runs on a oneTBB arena; the calling thread is the single HDF5 writer, fed
-// through a bounded queue (memory stays flat whatever the run count).
+// Executes a study's runs on a oneTBB arena; the calling thread receives every finished run (the
+// single thread that writes HDF5) through a bounded queue, so memory stays flat whatever the run
+// count.
 #pragma once
 
 #include <atomic>
@@ -28,13 +29,21 @@ struct RunnerOptions {
     std::optional<double> time_budget_s;  // per run; the study's, else the model's default
     std::size_t queue_capacity = 1024;
     const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by SIGINT) to stop taking new runs
-    std::function<void(const Progress&)> on_progress;  // called on the writer thread after each run
+    const std::vector<bool>* skip_rows = nullptr;  // per selection row: already done (resume)
+
+    // All called on the calling thread: each finished run, a tick at least every tick_interval_s
+    // (for time-based flushing), progress after each run.
+    std::function<void(RunRecord&&)> sink;
+    std::function<void()> tick;
+    double tick_interval_s = 0.25;
+    std::function<void(const Progress&)> on_progress;
 };
 
 struct RunnerSummary {
     std::uint64_t ok = 0;
     std::uint64_t failed = 0;
     std::uint64_t not_run = 0;
+    std::uint64_t skipped = 0;  // done by an earlier session (resume)
     bool interrupted = false;
     unsigned threads = 1;
     double wall_s = 0.0;
@@ -43,8 +52,7 @@ struct RunnerSummary {
 // Runs one run in isolation: never throws; exceptions become failed records.
 RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, const RunContext& context);
 
-RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& plan, ResultsWriter& writer,
-                        const RunnerOptions& options);
+RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& plan, const RunnerOptions& options);
 
 unsigned resolve_threads(unsigned requested);
 

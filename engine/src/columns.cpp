@@ -1,0 +1,119 @@
+#include "columns.hpp"
+
+#include <algorithm>
+
+#include "sweep/study.hpp"
+#include "sweep/validate.hpp"
+
+namespace sweep::columns {
+
+std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
+    std::vector<Spec> specs = {
+        {"run_id", h5::Type::i64, Source::run_id, "1", "id", "index of the run in the study (first axis slowest)"},
+        {"point_hash", h5::Type::u64, Source::point_hash, "1", "id", "FNV-1a 64 of the canonical JSON of the run's swept values"},
+        {"status", h5::Type::i8, Source::status, "1", "status", "0 ok, 1 failed (see /failures), 2 not run"},
+        {"wall_s", h5::Type::f64, Source::wall_s, "s", "timing", "wall-clock time of the run"},
+    };
+    for (std::size_t a = 0; a < plan.axes().size(); ++a) {
+        const auto& axis = plan.axes()[a];
+        if (axis.kind == Axis::Kind::cases) {
+            Spec c{axis.case_column, h5::Type::i64, Source::case_index, "1", "parameter", "index into " + axis.pointer + "/cases"};
+            c.axis = a;
+            specs.push_back(c);
+            if (!axis.case_labels.empty()) {
+                Spec l{axis.case_column + "_label", h5::Type::str, Source::case_label, "", "parameter",
+                       "label of the case (" + axis.pointer + "/labels)"};
+                l.axis = a;
+                specs.push_back(l);
+            }
+            continue;
+        }
+        for (std::size_t p = 0; p < axis.params.size(); ++p) {
+            const auto& param = axis.params[p];
+            const bool numeric = std::all_of(param.values.begin(), param.values.end(), [](const json& v) { return v.is_number(); });
+            const auto* decl = find_declaration(model, param.path);
+            Spec c{param.path.text(), numeric ? h5::Type::f64 : h5::Type::str, Source::param, decl ? decl->unit : "", "parameter",
+                   decl ? decl->description : "swept by " + axis.pointer};
+            c.axis = a;
+            c.param = p;
+            specs.push_back(c);
+        }
+    }
+    for (std::uint32_t o = 0; o < model.outputs().size(); ++o) {
+        if (!model.outputs()[o].indexed) specs.push_back(output(model, o, -1));
+    }
+    return specs;
+}
+
+Spec output(const Model& model, std::uint32_t output, std::int32_t index) {
+    const auto& outputs = model.outputs();
+    if (output >= outputs.size()) {
+        throw OutputError("model " + std::string(model.name()) + " returned output #" + std::to_string(output) + " but declares only " +
+                          std::to_string(outputs.size()));
+    }
+    const auto& decl = outputs[output];
+    Spec spec{decl.name, h5::Type::f64, Source::output, decl.unit, "output", decl.description};
+    spec.output = output;
+    spec.index = index;
+    if (decl.indexed) {
+        const std::string idx = std::to_string(index);
+        const auto brace = spec.name.find("{i}");
+        if (brace != std::string::npos) spec.name.replace(brace, 3, idx);
+        else spec.name += "_" + idx;
+        spec.description += " (index " + idx + ")";
+    }
+    return spec;
+}
+
+std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<double> out;
+    out.reserve(run_ids.size());
+    const auto& values = plan.axes()[spec.axis].params[spec.param].values;
+    for (auto id : run_ids) out.push_back(values[plan.indices(id)[spec.axis]].get<double>());
+    return out;
+}
+
+std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<std::int64_t> out;
+    out.reserve(run_ids.size());
+    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(plan.indices(id)[spec.axis]));
+    return out;
+}
+
+std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<std::string> out;
+    out.reserve(run_ids.size());
+    const auto& axis = plan.axes()[spec.axis];
+    for (auto id : run_ids) {
+        const auto k = plan.indices(id)[spec.axis];
+        if (spec.source == Source::case_label) {
+            out.push_back(axis.case_labels[k]);
+        } else {
+            const auto& v = axis.params[spec.param].values[k];
+            out.push_back(v.is_string() ? v.get<std::string>() : canonical_dump(v));
+        }
+    }
+    return out;
+}
+
+void write_attrs(hid_t dataset, const Spec& spec) {
+    h5::write_attr(dataset, "units", spec.units);
+    h5::write_attr(dataset, "role", spec.role);
+    h5::write_attr(dataset, "description", spec.description);
+}
+
+h5::Type type_of(hid_t dataset) {
+    h5::Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
+    switch (H5Tget_class(type.id())) {
+    case H5T_STRING: return h5::Type::str;
+    case H5T_FLOAT: return h5::Type::f64;
+    case H5T_INTEGER: {
+        const auto size = H5Tget_size(type.id());
+        if (size == 1) return h5::Type::i8;
+        return H5Tget_sign(type.id()) == H5T_SGN_NONE ? h5::Type::u64 : h5::Type::i64;
+    }
+    default: throw OutputError("unsupported column type");
+    }
+}
+
+}  // namespace sweep::columns

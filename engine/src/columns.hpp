@@ -1,0 +1,41 @@
+// The /runs column schema of a study (ids, swept parameters, outputs) and how each column's value
+// is derived for a row. Shared by the part writer and the assembler.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "h5.hpp"
+#include "sweep/axes.hpp"
+#include "sweep/model.hpp"
+#include "sweep/results.hpp"
+
+namespace sweep::columns {
+
+enum class Source { run_id, point_hash, status, wall_s, param, case_index, case_label, output };
+
+struct Spec {
+    std::string name;
+    h5::Type type = h5::Type::f64;
+    Source source = Source::output;
+    std::string units, role, description;
+    std::size_t axis = 0;       // param and case columns
+    std::size_t param = 0;      // param columns
+    std::uint32_t output = 0;   // output columns
+    std::int32_t index = -1;    // indexed outputs
+};
+
+// run_id, point_hash, status, wall_s, every swept parameter, every non-indexed output.
+std::vector<Spec> fixed(const Model& model, const RunPlan& plan);
+Spec output(const Model& model, std::uint32_t output, std::int32_t index);  // throws on an undeclared output
+
+// Values of a plan-derived column (ids and parameters) for the given run_ids.
+std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
+std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
+std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
+
+void write_attrs(hid_t dataset, const Spec& spec);
+h5::Type type_of(hid_t dataset);  // the h5::Type a stored column has
+
+}  // namespace sweep::columns

@@ -1,0 +1,147 @@
+#include "layout.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <hdf5_hl.h>
+
+#include "sweep/validate.hpp"
+
+namespace sweep::layout {
+namespace fs = std::filesystem;
+
+void write_attrs(hid_t object, const nlohmann::json& attrs) {
+    for (const auto& [key, value] : attrs.items()) {
+        if (value.is_string()) h5::write_attr(object, key, value.get<std::string>());
+        else if (value.is_number_integer() || value.is_boolean()) h5::write_attr(object, key, value.get<std::int64_t>());
+        else if (value.is_number()) h5::write_attr(object, key, value.get<double>());
+        else h5::write_attr(object, key, canonical_dump(value));
+    }
+}
+
+h5::Handle write_header(const h5::File& file, const Study& study, const Model& model, const RunPlan& plan,
+                        const Selection& selection, std::uint64_t rows, bool complete, const nlohmann::json& provenance) {
+    const hid_t root = file.id();
+    h5::write_attr(root, "format", std::string("sweep-results"));
+    h5::write_attr(root, "format_version", std::int64_t{1});
+    {
+        h5::Handle group = h5::create_group(root, "study", file.path());
+        h5::write_string_dataset(group.id(), "json", study.document.dump(2), file.path());
+        h5::write_string_dataset(group.id(), "source", study.source_text, file.path());
+        h5::write_attr(group.id(), "sha256", study.sha256);
+        h5::write_attr(group.id(), "name", study.name);
+        h5::write_attr(group.id(), "model", std::string(model.name()));
+        h5::write_attr(group.id(), "model_version", std::string(model.version()));
+        h5::write_attr(group.id(), "run_count", static_cast<std::int64_t>(plan.run_count()));
+        h5::write_attr(group.id(), "file", study.file.string());
+    }
+    {
+        h5::Handle group = h5::create_group(root, "provenance", file.path());
+        write_attrs(group.id(), provenance);
+    }
+    h5::Handle runs = h5::create_group(root, "runs", file.path());
+    h5::write_attr(runs.id(), "rows", static_cast<std::int64_t>(rows));
+    h5::write_attr(runs.id(), "shard_index", static_cast<std::int64_t>(selection.shard_index));
+    h5::write_attr(runs.id(), "shard_count", static_cast<std::int64_t>(selection.shard_count));
+    // complete = 1: every run of the selection has a row; 0: a journal batch holding some of them
+    h5::write_attr(runs.id(), "complete", static_cast<std::int64_t>(complete ? 1 : 0));
+    return runs;
+}
+
+void write_failures(const h5::File& file, std::vector<Failure> failures) {
+    std::sort(failures.begin(), failures.end());
+    h5::Handle group = h5::create_group(file.id(), "failures", file.path());
+    h5::write_attr(group.id(), "count", static_cast<std::int64_t>(failures.size()));
+    const auto n = failures.size();
+    h5::Handle ids = h5::create_column(group.id(), "run_id", h5::Type::i64, n, 4096, file.path());
+    h5::Handle outcomes = h5::create_column(group.id(), "outcome", h5::Type::str, n, 4096, file.path());
+    h5::Handle messages = h5::create_column(group.id(), "message", h5::Type::str, n, 4096, file.path());
+    std::vector<std::int64_t> id_data;
+    std::vector<std::string> outcome_data, message_data;
+    for (const auto& [id, outcome, message] : failures) {
+        id_data.push_back(static_cast<std::int64_t>(id));
+        outcome_data.push_back(outcome);
+        message_data.push_back(message);
+    }
+    h5::write_rows(ids.id(), h5::Type::i64, 0, n, id_data.data(), file.path() + ": /failures/run_id");
+    h5::write_string_rows(outcomes.id(), 0, outcome_data, file.path() + ": /failures/outcome");
+    h5::write_string_rows(messages.id(), 0, message_data, file.path() + ": /failures/message");
+}
+
+void write_tables(const h5::File& file, const Model& model, const RunPlan& plan, const Selection& selection) {
+    if (!selection.whole() || plan.axes().empty()) return;
+    for (const auto& axis : plan.axes()) if (!axis.numeric_single_param()) return;
+    bool any = false;
+    for (const auto& decl : model.outputs()) any = any || (!decl.grid_name.empty() && !decl.indexed);
+    if (!any || plan.run_count() > 100'000'000) return;
+    const std::string where = file.path() + ": /tables";
+
+    h5::Handle tables = h5::create_group(file.id(), "tables", file.path());
+    h5::Handle group = h5::create_group(tables.id(), std::string(model.name()), file.path());
+    std::vector<hsize_t> dims;
+    std::vector<h5::Handle> scales;
+    for (const auto& axis : plan.axes()) {
+        const auto& param = axis.params.front();
+        dims.push_back(param.values.size());
+        std::vector<double> values;
+        for (const auto& v : param.values) values.push_back(v.get<double>());
+        h5::Handle scale = h5::create_column(group.id(), param.path.text(), h5::Type::f64, values.size(), values.size(), file.path());
+        h5::write_rows(scale.id(), h5::Type::f64, 0, values.size(), values.data(), where);
+        const auto* decl = find_declaration(model, param.path);
+        h5::write_attr(scale.id(), "units", decl ? decl->unit : std::string());
+        h5::check(H5DSset_scale(scale.id(), param.path.text().c_str()), where + ": dimension scale " + param.path.text());
+        scales.push_back(std::move(scale));
+    }
+    h5::Handle runs = h5::open_group(file.id(), "runs", file.path());
+    for (const auto& decl : model.outputs()) {
+        if (decl.grid_name.empty() || decl.indexed) continue;
+        h5::Handle column(H5Dopen2(runs.id(), decl.name.c_str(), H5P_DEFAULT), H5Dclose, where + ": opening /runs/" + decl.name);
+        const std::vector<double> data = h5::read_doubles(column.id(), where);
+        h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "table space");
+        h5::Handle dataset(H5Dcreate2(group.id(), decl.grid_name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
+                                      H5P_DEFAULT),
+                           H5Dclose, where + ": creating " + decl.grid_name);
+        h5::check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), where + ": writing");
+        h5::write_attr(dataset.id(), "units", decl.unit);
+        h5::write_attr(dataset.id(), "description", decl.description + " (failed runs: NaN)");
+        for (unsigned d = 0; d < scales.size(); ++d) {
+            h5::check(H5DSattach_scale(dataset.id(), scales[d].id(), d), where + ": attaching a dimension scale");
+        }
+    }
+}
+
+namespace {
+std::atomic<unsigned> temp_counter{0};
+}
+
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
+    temp_ = path_;
+    temp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
+}
+
+AtomicFile::~AtomicFile() {
+    if (!committed_) {
+        std::error_code ec;
+        fs::remove(temp_, ec);
+    }
+}
+
+void fsync_path(const fs::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
+}
+
+void AtomicFile::commit() {
+    fsync_path(temp_);
+    std::error_code ec;
+    fs::rename(temp_, path_, ec);
+    if (ec) throw OutputError(path_.string() + ": cannot move the finished file into place: " + ec.message());
+    fsync_path(path_.has_parent_path() ? path_.parent_path() : fs::path("."));
+    committed_ = true;
+}
+
+}  // namespace sweep::layout

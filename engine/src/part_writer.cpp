@@ -1,0 +1,155 @@
+// Writes a set of finished runs as one results file: a journal batch, or (with fill) a complete file.
+#include <algorithm>
+#include <limits>
+#include <map>
+
+#include "columns.hpp"
+#include "layout.hpp"
+#include "sweep/results.hpp"
+
+namespace sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::uint64_t chunk_rows = 4096;
+
+void write_column(hid_t runs, const columns::Spec& spec, const std::vector<RunRecord>& records,
+                  const std::vector<std::uint64_t>& ids, const RunPlan& plan, const std::vector<double>* outputs,
+                  const std::string& file) {
+    const auto n = ids.size();
+    h5::Handle dataset = h5::create_column(runs, spec.name, spec.type, n, chunk_rows, file);
+    columns::write_attrs(dataset.id(), spec);
+    const std::string what = file + ": /runs/" + spec.name;
+    switch (spec.source) {
+    case columns::Source::run_id: {
+        std::vector<std::int64_t> v(ids.begin(), ids.end());
+        h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        break;
+    }
+    case columns::Source::point_hash: {
+        std::vector<std::uint64_t> v;
+        for (const auto& r : records) v.push_back(r.point_hash);
+        h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        break;
+    }
+    case columns::Source::status: {
+        std::vector<std::int8_t> v;
+        for (const auto& r : records) v.push_back(static_cast<std::int8_t>(r.status));
+        h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        break;
+    }
+    case columns::Source::wall_s: {
+        std::vector<double> v;
+        for (const auto& r : records) v.push_back(r.wall_s);
+        h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        break;
+    }
+    case columns::Source::param:
+        if (spec.type == h5::Type::str) {
+            h5::write_string_rows(dataset.id(), 0, columns::param_strings(spec, plan, ids), what);
+        } else {
+            const auto v = columns::param_numbers(spec, plan, ids);
+            h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        }
+        break;
+    case columns::Source::case_index: {
+        const auto v = columns::case_indices(spec, plan, ids);
+        h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        break;
+    }
+    case columns::Source::case_label: h5::write_string_rows(dataset.id(), 0, columns::param_strings(spec, plan, ids), what); break;
+    case columns::Source::output: h5::write_rows(dataset.id(), spec.type, 0, n, outputs->data(), what); break;
+    }
+}
+
+}  // namespace
+
+void write_part(const fs::path& path, const Study& study, const Model& model, const RunPlan& plan, const Selection& selection,
+                std::vector<RunRecord> records, const json& provenance, bool fill_selection) {
+    std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) { return a.run_id < b.run_id; });
+    if (fill_selection) {
+        std::vector<RunRecord> all;
+        all.reserve(selection.rows());
+        std::size_t next = 0;
+        for (std::uint64_t row = 0; row < selection.rows(); ++row) {
+            const std::uint64_t id = selection.run_id(row);
+            if (next < records.size() && records[next].run_id == id) {
+                all.push_back(std::move(records[next++]));
+                continue;
+            }
+            RunRecord missing;
+            missing.run_id = id;
+            missing.point_hash = plan.point_hash(id);
+            missing.status = RunStatus::not_run;
+            missing.wall_s = std::numeric_limits<double>::quiet_NaN();
+            all.push_back(std::move(missing));
+        }
+        records = std::move(all);
+    }
+    std::vector<std::uint64_t> ids;
+    ids.reserve(records.size());
+    for (const auto& r : records) ids.push_back(r.run_id);
+    const auto n = records.size();
+
+    // Output columns: every declared scalar plus each indexed one any run produced.
+    std::vector<columns::Spec> specs = columns::fixed(model, plan);
+    std::map<std::pair<std::uint32_t, std::int32_t>, std::size_t> slot;  // (output, index) -> slot in `values`
+    for (const auto& s : specs) {
+        if (s.source == columns::Source::output) slot.emplace(std::make_pair(s.output, s.index), slot.size());
+    }
+    for (const auto& r : records) {
+        for (const auto& s : r.result.scalars) {
+            if (!slot.count({s.output, s.index})) {
+                specs.push_back(columns::output(model, s.output, s.index));
+                slot.emplace(std::make_pair(s.output, s.index), slot.size());
+            }
+        }
+    }
+    std::vector<std::vector<double>> values(slot.size(), std::vector<double>(n, std::numeric_limits<double>::quiet_NaN()));
+    std::vector<layout::Failure> failures;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& r = records[i];
+        for (const auto& s : r.result.scalars) values[slot.at({s.output, s.index})][i] = s.value;
+        if (r.status == RunStatus::failed) failures.emplace_back(r.run_id, std::string(to_string(r.result.outcome)), r.result.message);
+    }
+
+    layout::AtomicFile atomic(path);
+    {
+        h5::File file = h5::File::create(atomic.temp().string());
+        h5::Handle runs = layout::write_header(file, study, model, plan, selection, n, fill_selection, provenance);
+        for (const auto& spec : specs) {
+            const std::vector<double>* out = spec.source == columns::Source::output ? &values[slot.at({spec.output, spec.index})] : nullptr;
+            write_column(runs.id(), spec, records, ids, plan, out, file.path());
+        }
+        layout::write_failures(file, std::move(failures));
+        if (study.want_series && !model.series().empty()) {
+            h5::Handle group = h5::create_group(file.id(), "series", file.path());
+            for (std::uint32_t s = 0; s < model.series().size(); ++s) {
+                const auto& decl = model.series()[s];
+                h5::Handle one = h5::create_group(group.id(), decl.name, file.path());
+                h5::write_attr(one.id(), "units", decl.unit);
+                h5::write_attr(one.id(), "description", decl.description);
+                std::vector<double> data;
+                std::vector<std::uint64_t> offsets{0};
+                for (const auto& r : records) {
+                    for (const auto& sv : r.result.series) {
+                        if (sv.series == s) data.insert(data.end(), sv.values.begin(), sv.values.end());
+                    }
+                    offsets.push_back(data.size());
+                }
+                h5::Handle v = h5::create_column(one.id(), "values", h5::Type::f64, data.size(), 65536, file.path());
+                h5::write_attr(v.id(), "units", decl.unit);
+                h5::write_rows(v.id(), h5::Type::f64, 0, data.size(), data.data(), file.path() + ": series values");
+                h5::Handle o = h5::create_column(one.id(), "offsets", h5::Type::u64, offsets.size(), 65536, file.path());
+                h5::write_rows(o.id(), h5::Type::u64, 0, offsets.size(), offsets.data(), file.path() + ": series offsets");
+            }
+        }
+        runs.close();
+        if (fill_selection) layout::write_tables(file, model, plan, selection);
+        file.close();
+    }
+    atomic.commit();
+}
+
+}  // namespace sweep
