@@ -54,7 +54,7 @@ TEST(Obs78bVehicleImporter, FixedFormatRules) {
     const nlohmann::json v = so::read_obs78b_vehicle(text, "t.dat");
     EXPECT_DOUBLE_EQ(v["hitch_height_in"].get<double>(), 18.0);
     EXPECT_EQ(v["supports"][0]["powered"], true);
-    EXPECT_EQ(v["supports"][0]["bogie"], nullptr);
+    EXPECT_FALSE(v["supports"][0].contains("bogie"));
     EXPECT_EQ(v["bottom_profile"].size(), 2u);
 }
 
