@@ -18,6 +18,8 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_info(app, context);
     setup_export(app, context);
     setup_import(app, context);
+    setup_merge(app, context);
+    setup_submit(app, context);
     setup_model_commands(app, context);
 
     try {

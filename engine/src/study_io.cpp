@@ -1,0 +1,28 @@
+#include "sweep/study_io.hpp"
+
+#include "h5.hpp"
+#include "sweep/error.hpp"
+
+namespace sweep {
+
+Study study_from_results(const std::filesystem::path& results_file) {
+    const std::string p = results_file.string();
+    h5::File file = h5::File::open_read(p);
+    if (h5::read_attr_string(file.id(), "format") != "sweep-results") {
+        throw OutputError(p + ": not a sweep results file (no format = \"sweep-results\" attribute on /)");
+    }
+    h5::Handle group = h5::open_group(file.id(), "study", p);
+    auto text = [&](const char* name) {
+        h5::Handle d(H5Dopen2(group.id(), name, H5P_DEFAULT), H5Dclose, p + ": /study/" + name);
+        const auto strings = h5::read_strings(d.id(), p + ": /study/" + name);
+        return strings.empty() ? std::string() : strings.front();
+    };
+    const std::string original = h5::read_attr_string(group.id(), "file");
+    Study study = parse_study(text("json"), original.empty() ? results_file : std::filesystem::path(original));
+    study.source_text = text("source");
+    const auto sha = h5::read_attr_string(group.id(), "sha256");
+    if (sha != study.sha256) throw OutputError(p + ": /study/json does not match its sha256 attribute (damaged file?)");
+    return study;
+}
+
+}  // namespace sweep
