@@ -103,7 +103,7 @@ void submit(const SubmitArgs& args, Context& context) {
         const auto limit = max_array_size();
         if (tasks > limit) {  // indices 0..tasks-1 must stay below MaxArraySize
             throw InputError("--tasks", std::to_string(tasks) + " array tasks exceed the cluster's MaxArraySize of " + std::to_string(limit) +
-                                            " (pass --tasks " + std::to_string(limit) + " or fewer: each task then runs more shards' worth)");
+                                            " (pass --tasks " + std::to_string(limit) + " or fewer: each task then runs more of the study)");
         }
     }
     const fs::path out = fs::absolute(args.output.empty() ? (study.output ? fs::path(*study.output) : fs::path(study.file.stem().string() + ".h5"))
