@@ -29,6 +29,7 @@ void setup_export(CLI::App& app, Context& context);
 void setup_import(CLI::App& app, Context& context);
 void setup_merge(CLI::App& app, Context& context);
 void setup_submit(CLI::App& app, Context& context);
+void setup_plot(CLI::App& app, Context& context);
 void setup_model_commands(CLI::App& app, Context& context);
 
 // Entry point shared by the `sweep` binary and the test binary (which adds test models).
