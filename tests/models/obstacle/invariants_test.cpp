@@ -94,3 +94,28 @@ TEST(Invariants, FooIsPositiveWithRafOneHalf) {
         EXPECT_LT(r.foo_lb, 150.0);
     }
 }
+
+// The same invariant with a trailer (6 unknowns): an unpowered single-axle or bogie trailer is
+// pulled up a 16 deg flank longer than the whole train (80 in high: 290 in of flank for a 160 in
+// train), so the prime mover's powered wheels supply (W1 + W2) sin 16 = 2750 sin 16 = 758.0 lb.
+TEST(Invariants, WSinThetaWithATrailer) {
+    for (bool bogie : {false, true}) {
+        so::VehicleInput in = obstacle_test::simple_wheeled();
+        so::TrailerInput t;
+        t.tongue_weight_lb = 150.0;
+        t.cg_height_in = 20.0;
+        t.support = {"trailer axle", -60.0, 12.0, 600.0, std::nullopt, {false, false}, {true, true}};
+        if (bogie) t.support.bogie = so::BogieInput{24.0, 15.0, -15.0};
+        t.bottom_profile = {{-10.0, 15.0}, {-90.0, 15.0}};
+        in.trailer = t;
+        const so::Vehicle v = so::preprocess(in);
+        so::Options o;
+        o.tolerance = so::ToleranceMode::tight;
+        o.wheel2_halvings = 50;
+        for (double a : {164.0, 196.0}) {
+            const so::CrossingResult r = so::cross(v, {}, {80.0, a, 300.0}, 0.0, o);
+            EXPECT_EQ(r.flag, so::RowFlag::normal) << r.message;
+            EXPECT_NEAR(r.foomax_lb, 2750.0 * std::sin(16.0 * deg), 1e-3) << (bogie ? "bogie " : "single ") << a;
+        }
+    }
+}
