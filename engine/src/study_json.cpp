@@ -1,4 +1,5 @@
 // Study file parsing: JSON syntax (with line and column), $ref inlining, the study's structure.
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 #include "sweep/error.hpp"
 #include "sweep/hash.hpp"
 #include "sweep/input.hpp"
+#include "sweep/sampling.hpp"
 #include "sweep/study.hpp"
 
 namespace sweep {
@@ -145,6 +147,39 @@ std::vector<json> nonempty_array(const InputView& view, std::string_view key) {
     return std::vector<json>(v.begin(), v.end());
 }
 
+// {"method": "lhs"|"uniform"|"sobol", "n": N, "seed": S, "params": {"p": [lo, hi], ...}}
+std::vector<AxisParam> sample_params(const InputView& spec) {
+    spec.only({"method", "n", "seed", "params"});
+    const auto method_name = spec.choice("method", {"uniform", "lhs", "sobol"});
+    const auto method = method_name == "uniform" ? SampleMethod::uniform : method_name == "lhs" ? SampleMethod::lhs : SampleMethod::sobol;
+    const auto n = static_cast<std::size_t>(spec.integer("n", Range{.min = 1, .max = static_cast<double>(max_axis_values)}));
+    const auto seed = static_cast<std::uint64_t>(spec.integer_or("seed", 0, Range{.min = 0, .max = 9007199254740992.0}));
+    const auto params = spec.object("params");
+    if (params.json().empty()) spec.fail("params", "expected at least one \"param\": [low, high] pair");
+    if (method == SampleMethod::sobol && params.json().size() > sobol_max_dimensions) {
+        spec.fail("params", "sobol samples at most " + std::to_string(sobol_max_dimensions) + " parameters (got " +
+                                std::to_string(params.json().size()) + "; use lhs for more)");
+    }
+    std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
+    for (const auto& [name, unused] : params.json().items()) {
+        const auto lo_hi = params.numbers(name);
+        if (lo_hi.size() != 2 || !(lo_hi[0] < lo_hi[1])) {
+            params.fail(name, "expected [low, high] with low < high");
+        }
+        bounds.push_back({name, {lo_hi[0], lo_hi[1]}});
+    }
+    const auto unit = unit_samples(method, n, bounds.size(), seed);
+    std::vector<AxisParam> out;
+    for (std::size_t d = 0; d < bounds.size(); ++d) {
+        const auto [lo, hi] = bounds[d].second;
+        std::vector<json> values;
+        values.reserve(n);
+        for (double u : unit[d]) values.emplace_back(lo + u * (hi - lo));
+        out.push_back({ParamPath::parse(bounds[d].first, params.pointer_to(bounds[d].first)), std::move(values)});
+    }
+    return out;
+}
+
 Axis parse_axis(const InputView& view, std::size_t index) {
     Axis axis;
     axis.pointer = view.pointer();
@@ -204,7 +239,9 @@ Axis parse_axis(const InputView& view, std::size_t index) {
             }
         }
     } else if (j.contains("sample")) {
-        view.fail("sample", "the \"sample\" axis kind is not supported yet (expected values, range, linspace, zip or cases)");
+        view.only({"sample"});
+        axis.kind = Axis::Kind::sample;
+        axis.params = sample_params(view.object("sample"));
     } else {
         std::vector<std::string> keys;
         for (const auto& [key, unused] : j.items()) keys.push_back(key);

@@ -146,7 +146,10 @@ std::string rebase(const std::string& input_pointer, const Axis* axis, std::size
                 if (input_pointer.rfind(p, 0) == 0 && (input_pointer.size() == p.size() || input_pointer[p.size()] == '/')) {
                     const std::string where = axis->kind == Axis::Kind::zip
                                                   ? axis->pointer + "/zip/" + escape_pointer_token(param.path.text())
+                                              : axis->kind == Axis::Kind::sample
+                                                  ? axis->pointer + "/sample/params/" + escape_pointer_token(param.path.text())
                                                   : axis->pointer + "/values";
+                    if (axis->kind == Axis::Kind::sample) return where;
                     return where + "/" + std::to_string(k) + input_pointer.substr(p.size());
                 }
             }
@@ -199,11 +202,15 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
                 const bool known = decls.exact(pattern) || decls.has_children(pattern) || decls.open_ancestor(pattern);
                 const std::string where = axis.kind == Axis::Kind::zip
                                               ? axis.pointer + "/zip/" + escape_pointer_token(param.path.text())
+                                          : axis.kind == Axis::Kind::sample
+                                              ? axis.pointer + "/sample/params/" + escape_pointer_token(param.path.text())
                                               : axis.pointer + "/param";
                 if (!known) throw InputError(where, decls.unknown_message(param.path.text(), pattern));
                 const std::string values_at = axis.kind == Axis::Kind::zip ? where : axis.pointer + "/values";
                 for (std::size_t k = 0; k < param.values.size(); ++k) {
-                    walk(decls, param.values[k], pattern, param.path.text(), values_at + "/" + std::to_string(k));
+                    // a sampled value has no place of its own in the file: point at its [low, high]
+                    walk(decls, param.values[k], pattern, param.path.text(),
+                         axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k));
                 }
             }
         }

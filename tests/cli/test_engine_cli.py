@@ -157,6 +157,29 @@ class GridStudy(TempDirTest):
         described = json.loads(run(["models", "oscillator", "--format", "json"], check=0).stdout)
         self.assertEqual(described["parameters"][0]["unit"], "kg")
 
+    def test_sampled_axes_are_reproducible_across_threads_and_shards(self):
+        for method in ("uniform", "sobol", "lhs"):
+            study = self.write_study(f"{method}.json", {"model": "oscillator", "base": {"t_end_s": 0.05},
+                                                        "axes": [{"param": "label", "values": ["a", "b"]},
+                                                                 {"sample": {"method": method, "n": 30, "seed": 5,
+                                                                             "params": {"mass_kg": [0.5, 2], "damping_ratio": [0, 0.3]}}}]})
+            run(["run", study, "-o", self.path(f"{method}-j1.h5"), "-j", "1", "-q"], check=0)
+            run(["run", study, "-o", self.path(f"{method}-j2.h5"), "-j", "2", "-q"], check=0)
+            parts = []
+            for k in range(3):
+                parts.append(self.path(f"{method}-s{k}.h5"))
+                run(["run", study, "-o", parts[-1], "--shard", f"{k}/3", "-q"], check=0)
+            run(["merge", self.path(f"{method}-merged.h5")] + parts, check=0)
+            reference = data_columns(self.path(f"{method}-j1.h5"))
+            for other in ("j2", "merged"):
+                self.assertEqual(reference, data_columns(self.path(f"{method}-{other}.h5")), f"{method} {other}")
+            df = sweep_results.load(self.path(f"{method}-j1.h5"))
+            self.assertEqual(len(df), 60)
+            self.assertTrue(((df["mass_kg"] >= 0.5) & (df["mass_kg"] < 2)).all())
+            self.assertEqual(df.attrs["units"]["mass_kg"], "kg")
+            # the grid axis is slowest: both labels see the same 30 samples
+            self.assertEqual(list(df["mass_kg"][:30]), list(df["mass_kg"][30:]))
+
     def test_existing_output_needs_force(self):
         study = self.write_study("grid.json", GRID)
         out = self.path("grid.h5")

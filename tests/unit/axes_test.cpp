@@ -1,7 +1,10 @@
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "sweep/axes.hpp"
 #include "sweep/error.hpp"
+#include "sweep/sampling.hpp"
 #include "sweep/study.hpp"
 
 using sweep::json;
@@ -70,4 +73,68 @@ TEST(RunPlan, PointHashDependsOnValuesOnly) {
     const auto t = study(R"([{"param": "b", "values": [2, 1]}, {"param": "a", "values": [2, 1]}])");
     const sweep::RunPlan other(t.base, t.axes);
     EXPECT_EQ(plan.point_hash(0), other.point_hash(3));  // a=1, b=1 in both
+}
+
+TEST(SampleAxis, LatinHypercubeHitsEveryStratumOnce) {
+    const auto s = study(R"([{"sample": {"method": "lhs", "n": 97, "seed": 7,
+                                         "params": {"mass_kg": [1, 3], "damping_ratio": [0.0, 0.5], "x0_m": [-1, 1]}}}])");
+    ASSERT_EQ(s.axes[0].size(), 97u);
+    ASSERT_EQ(s.axes[0].params.size(), 3u);
+    const std::map<std::string, std::pair<double, double>> bounds_of = {{"mass_kg", {1, 3}}, {"damping_ratio", {0.0, 0.5}}, {"x0_m", {-1, 1}}};
+    for (std::size_t j = 0; j < 3; ++j) {
+        const auto bounds = bounds_of.at(s.axes[0].params[j].path.text());
+        std::vector<int> hits(97, 0);
+        for (const auto& v : s.axes[0].params[j].values) {
+            const double u = (v.get<double>() - bounds.first) / (bounds.second - bounds.first);
+            ASSERT_GE(u, 0.0);
+            ASSERT_LT(u, 1.0);
+            ++hits[static_cast<std::size_t>(u * 97)];
+        }
+        for (std::size_t k = 0; k < 97; ++k) EXPECT_EQ(hits[k], 1) << "param " << j << " stratum " << k;
+    }
+    // the dimensions are permuted independently (not the same stratum order)
+    EXPECT_NE(s.axes[0].params[0].values, s.axes[0].params[1].values);
+}
+
+TEST(SampleAxis, ValuesDependOnlyOnMethodSeedAndIndex) {
+    const char* a = R"([{"sample": {"method": "uniform", "n": 50, "seed": 11, "params": {"mass_kg": [1, 2]}}}])";
+    EXPECT_EQ(study(a).axes[0].params[0].values, study(a).axes[0].params[0].values);
+    const auto other_seed = study(R"([{"sample": {"method": "uniform", "n": 50, "seed": 12, "params": {"mass_kg": [1, 2]}}}])");
+    EXPECT_NE(study(a).axes[0].params[0].values, other_seed.axes[0].params[0].values);
+    // a longer uniform sample starts with the shorter one: sample k never depends on n
+    const auto longer = study(R"([{"sample": {"method": "uniform", "n": 80, "seed": 11, "params": {"mass_kg": [1, 2]}}}])");
+    for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(longer.axes[0].params[0].values[k], study(a).axes[0].params[0].values[k]);
+}
+
+TEST(Sobol, FirstPointsAreTheKnownSequence) {
+    // Dimension 1 is the van der Corput sequence; dimension 2 (Joe-Kuo, s=1, m=1): 0.5, 0.25, 0.75, ...
+    const std::vector<double> d0 = {0.5, 0.75, 0.25, 0.375, 0.875, 0.625, 0.125};
+    const std::vector<double> d1 = {0.5, 0.25, 0.75, 0.375, 0.875, 0.125, 0.625};
+    for (std::size_t k = 0; k < d0.size(); ++k) {
+        EXPECT_EQ(sweep::sobol_point(k + 1, 0), d0[k]) << k;
+        EXPECT_EQ(sweep::sobol_point(k + 1, 1), d1[k]) << k;
+    }
+    // every dimension of the first 2^m points (origin included) puts one point in each interval of 2^-m
+    for (std::size_t d = 0; d < sweep::sobol_max_dimensions; ++d) {
+        std::vector<int> hits(256, 0);
+        for (std::uint64_t n = 0; n < 256; ++n) ++hits[static_cast<std::size_t>(sweep::sobol_point(n, d) * 256)];
+        for (int h : hits) EXPECT_EQ(h, 1) << "dimension " << d;
+    }
+}
+
+TEST(SampleAxis, BadSpecsAreNamed) {
+    auto error = [](const std::string& axes) {
+        try {
+            study(axes);
+        } catch (const sweep::FileInputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(error(R"([{"sample": {"method": "halton", "n": 4, "params": {"a": [0, 1]}}}])"),
+              "/tmp/s.json: /axes/0/sample/method: unknown value \"halton\" (expected one of \"uniform\", \"lhs\", \"sobol\")");
+    EXPECT_EQ(error(R"([{"sample": {"method": "lhs", "n": 4, "params": {"a": [1, 0]}}}])"),
+              "/tmp/s.json: /axes/0/sample/params/a: expected [low, high] with low < high");
+    EXPECT_EQ(error(R"([{"sample": {"method": "lhs", "n": 0, "params": {"a": [0, 1]}}}])"),
+              "/tmp/s.json: /axes/0/sample/n: value 0 out of range (expected an integer in [1, 100000000])");
 }
