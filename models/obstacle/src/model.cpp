@@ -106,6 +106,8 @@ std::vector<ParameterDecl> make_parameters() {
         num("vehicle.trailer.bottom_profile[].z_in", "in", nullptr, std::nullopt, std::nullopt, "point height above ground"),
         typed("terrain", ValueType::object, nullptr, "terrain-vehicle data (the control file)"),
         typed("terrain.description", ValueType::string, "", "free text"),
+        typed("terrain.rolling_resistance", ValueType::object, nullptr, "RTOW per assembly: front, rear, trailer"),
+        typed("terrain.friction", ValueType::object, nullptr, "FMU per assembly (unused by OBS78B)"),
         num("terrain.rolling_resistance.front", "1", 0.0, 0.0, 1.0, "RTOW(1): rolling-resistance coefficient, front support"),
         num("terrain.rolling_resistance.rear", "1", 0.0, 0.0, 1.0, "RTOW(2): rolling-resistance coefficient, rear support"),
         num("terrain.rolling_resistance.trailer", "1", 0.0, 0.0, 1.0, "RTOW(3): rolling-resistance coefficient, trailer"),
