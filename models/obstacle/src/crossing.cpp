@@ -14,9 +14,11 @@ namespace {
 
 EqsolSettings forces_settings(const Options& o) {
     EqsolSettings s;  // DSTEP = .001, DMAX = 100., ACC = 1., MAXFUN = 500 (U21)
+    s.cauchy_first_step = true;  // NS01A: the first step bound is the Cauchy step (U15)
     if (o.tolerance == ToleranceMode::tight) {
         s.acc = 1e-8;
         s.dstep = 1e-6;
+        s.cauchy_first_step = false;
         s.maxfun = 2000;
     }
     return s;
@@ -28,9 +30,11 @@ EqsolSettings moveb_settings(const Options& o, double step) {
     s.dmax = o.moveb_dmax;  // U13
     s.acc = 0.1 * step;     // U13: sum ELEV^2 <= 0.1*STEP
     s.maxfun = 500;
+    s.cauchy_first_step = true;  // NS01A: the first step bound is the Cauchy step (U15)
     if (o.tolerance == ToleranceMode::tight) {
         s.acc = 1e-14;
         s.dstep = 1e-7;
+        s.cauchy_first_step = false;
         s.maxfun = 2000;
     }
     return s;

@@ -88,8 +88,8 @@ TEST(AppendixD, M151LegibleRows) {
     so::Options legacy;
     const Agreement l = compare(legacy, "legacy tolerances");
     EXPECT_EQ(l.rows, 25);
-    EXPECT_GE(l.clrmin, 18);
-    EXPECT_GE(l.foomax, 6);
+    EXPECT_GE(l.clrmin, 20);
+    EXPECT_GE(l.foomax, 8);
     so::Options tight;
     tight.tolerance = so::ToleranceMode::tight;
     tight.wheel2_halvings = 50;

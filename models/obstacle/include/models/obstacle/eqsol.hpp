@@ -21,6 +21,8 @@ struct EqsolSettings {
     double dmax = 100.0;   // DMAX: step bound
     double acc = 1.0;      // ACC: success when sum f^2 <= acc
     int maxfun = 500;      // MAXFUN
+    // NS01A's first step: its step bound starts at the Cauchy (steepest-descent) step, not DMAX.
+    bool cauchy_first_step = false;
 };
 
 enum class EqsolStatus { converged, too_many_calls, no_progress, non_finite };
@@ -64,8 +66,18 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
             }
             return best.calls >= settings.maxfun ? -1 : 0;
         }
+        Eigen::VectorXd cached_x{};  // the Cauchy-step set-up's Jacobian, reused by the first iteration
+        Eigen::MatrixXd cached_jac{};
+        Eigen::VectorXd df_f0{};  // f at the point of the last Jacobian
         int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) {
-            Eigen::VectorXd f0(x.size()), f1(x.size()), xp = x;
+            if (cached_x.size() == x.size() && cached_x == x) {
+                jac = cached_jac;
+                cached_x.resize(0);
+                return 0;
+            }
+            Eigen::VectorXd& f0 = df_f0;
+            f0.resize(x.size());
+            Eigen::VectorXd f1(x.size()), xp = x;
             if ((*this)(x, f0) < 0) return -1;
             for (Eigen::Index j = 0; j < x.size(); ++j) {
                 xp[j] = x[j] + settings.dstep;
@@ -91,7 +103,18 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
         solver.diag.setOnes(n);
         solver.parameters.maxfev = settings.maxfun - functor.best.calls;
         solver.parameters.xtol = 1e-14;
-        solver.parameters.factor = settings.dmax / std::max(x.norm(), 1.0);
+        double bound = settings.dmax;
+        if (settings.cauchy_first_step && attempt == 0) {
+            Eigen::MatrixXd jac(n, n);
+            if (functor.df(x, jac) < 0) break;  // a probe met ACC (NS01A tests them too)
+            const Eigen::VectorXd g = jac.transpose() * functor.df_f0;
+            const double jg = (jac * g).squaredNorm();
+            if (jg > 0.0) bound = std::min(bound, std::pow(g.norm(), 3) / jg);
+            functor.cached_x = x;
+            functor.cached_jac = jac;
+        }
+        const double xnorm = x.norm();
+        solver.parameters.factor = xnorm > 0.0 ? bound / xnorm : bound;
         auto status = solver.solveInit(x);
         while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
     }
