@@ -119,3 +119,19 @@ TEST(Invariants, WSinThetaWithATrailer) {
         }
     }
 }
+
+// The predominant slope rotates the whole obstacle: on a 10 % grade the flat run needs
+// W sin(atan 0.1), and the long 16 deg flank W sin(16 deg + atan 0.1).
+TEST(Invariants, GradeAddsToTheFlankAngle) {
+    const so::Vehicle v = so::preprocess(obstacle_test::vehicle_input("m151"));
+    so::Options o;
+    o.tolerance = so::ToleranceMode::tight;
+    const double grade = std::atan(0.1);
+    const so::CrossingResult flat = so::cross(v, {}, {15.75, 180.0, 29.88}, 10.0, o);
+    EXPECT_NEAR(flat.foomax_lb, 2900.0 * std::sin(grade), 1e-3);
+    EXPECT_NEAR(flat.foo_lb, 2900.0 * std::sin(grade), 1e-3);
+    const so::CrossingResult flank = so::cross(v, {}, {33.46, 164.0, 141.6}, 10.0, o);
+    EXPECT_NEAR(flank.foomax_lb, 2900.0 * std::sin(16.0 * deg + grade), 1e-3);
+    // downhill: the descent is braked, so FOO falls below its level-ground value
+    EXPECT_LT(so::cross(v, {}, {33.46, 164.0, 141.6}, -10.0, o).foo_lb, flank.foo_lb);
+}
