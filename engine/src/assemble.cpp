@@ -247,7 +247,10 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
             auto target_row = [&](const Part& part, std::size_t i) { return selection.row(static_cast<std::uint64_t>(part.ids[i])) - first; };
             auto counts = [&](const Part& part, std::size_t i) { return part.status[i] != static_cast<std::int8_t>(RunStatus::not_run); };
 
-            for (const auto& [name, column] : schema) {
+            for (const auto& entry : schema) {
+                // not a structured binding: clang 14 (the fuzz build) cannot capture those in lambdas
+                const auto& name = entry.first;
+                const auto& column = entry.second;
                 Buffer buffer = defaults(column, derived, plan, ids);
                 for (const auto& s : slices) {
                     if (!s.part->columns.count(name)) continue;
