@@ -15,20 +15,13 @@ struct PlanArgs {
     std::uint64_t limit = 10;
     std::string format = "table";
     bool force = false;
+    bool allow_ref_outside = false;
 };
 
 std::string cell(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
 
-// Rough size of the results file: 8 bytes a numeric cell before compression, plus the fixed part.
-std::uint64_t estimate_bytes(const Model& model, const RunPlan& plan) {
-    std::uint64_t columns = 4;
-    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
-    for (const auto& decl : model.outputs()) columns += decl.indexed ? 8 : 1;  // a guess of 8 per indexed family
-    return plan.run_count() * columns * 8 + 64 * 1024;
-}
-
 void plan(const PlanArgs& args, Context& context) {
-    const Study study = load_study(args.study);
+    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
     const RunPlan run_plan = validate_study(study, *model, {.force = args.force});
     const std::uint64_t shown = std::min<std::uint64_t>(args.limit, run_plan.run_count());
@@ -58,7 +51,7 @@ void plan(const PlanArgs& args, Context& context) {
         }
         runs.push_back({{"run_id", id}, {"values", point}});
     }
-    const auto bytes = estimate_bytes(*model, run_plan);
+    const auto bytes = estimate_output_bytes(*model, run_plan);
 
     if (args.format == "json") {
         std::cout << json{{"study", study.name},     {"model", std::string(model->name())}, {"run_count", run_plan.run_count()},
@@ -108,15 +101,18 @@ void setup_plan(CLI::App& app, Context& context) {
     cmd->add_option("--limit", args->limit, "how many runs to list")->default_val(10);
     cmd->add_option("--format", args->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
     cmd->add_flag("--force", args->force, "allow more runs than the study's limit");
+    cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->callback([args, &context] { plan(*args, context); });
 }
 
 void setup_validate(CLI::App& app, Context& context) {
     auto study = std::make_shared<std::string>();
+    auto outside = std::make_shared<bool>(false);
     auto* cmd = app.add_subcommand("validate", "check a study against its model's parameters (exit 0 ok, 2 bad)");
     cmd->add_option("study", *study, "study file (JSON)")->required();
-    cmd->callback([study, &context] {
-        const Study s = load_study(*study);
+    cmd->add_flag("--allow-ref-outside", *outside, "let $ref read files outside the study's folder");
+    cmd->callback([study, outside, &context] {
+        const Study s = load_study(*study, {.allow_ref_outside = *outside});
         const auto model = resolve_model(s, context.registry);
         const RunPlan p = validate_study(s, *model);
         std::cout << *study << ": ok (" << p.run_count() << " runs of model " << model->name() << ")\n";

@@ -37,6 +37,7 @@ struct RunArgs {
     bool quiet = false;
     bool fail_fast = false;
     bool no_journal = false;
+    bool allow_ref_outside = false;
     std::string shard;
     double time_budget_s = 0.0;
 };
@@ -102,7 +103,7 @@ private:
 };
 
 void run(const RunArgs& args, Context& context) {
-    const Study study = load_study(args.study);
+    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model, {.force = args.force});
     const Selection selection = parse_shard(args.shard, plan.run_count());
@@ -204,6 +205,7 @@ void setup_run(CLI::App& app, Context& context) {
     cmd->add_option("--shard", args->shard, "run only shard K of N: run_id % N == K (e.g. 0/4)");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress or summary on stderr");
     cmd->add_flag("--fail-fast", args->fail_fast, "stop taking new runs after the first failure");
+    cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->add_flag("--no-journal", args->no_journal, "keep results in memory and write once at the end (not crash-safe)");
     cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)");
     cmd->callback([args, &context] { run(*args, context); });

@@ -32,6 +32,7 @@ struct SubmitArgs {
     std::string time;
     unsigned cpus_per_task = 1;
     bool dry_run = false;
+    bool allow_ref_outside = false;
 };
 
 struct Captured {
@@ -94,7 +95,7 @@ void write_script(const fs::path& path, const std::string& text) {
 
 void submit(const SubmitArgs& args, Context& context) {
     if (!args.slurm) throw InputError("--slurm", "only Slurm is supported: pass --slurm");
-    const Study study = load_study(args.study);
+    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model);
     if (args.tasks == 0) throw InputError("--tasks", "expected a whole number of array tasks >= 1");
@@ -123,7 +124,8 @@ void submit(const SubmitArgs& args, Context& context) {
                               "\n# Task K runs shard K/" + n + " of the study (run_id % " + n +
                               " == K). Resubmit failed tasks with: sbatch --array=K,... " + (dir / "array.sbatch").string() +
                               "\nset -u\nk=${SLURM_ARRAY_TASK_ID}\n\"" + sweep + "\" run \"" + study_path + "\" -o \"" + part("${k}") +
-                              "\" --shard \"${k}/" + n + "\" -j \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet\nrc=$?\n"
+                              "\" --shard \"${k}/" + n + "\" -j \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet" +
+                              (args.allow_ref_outside ? " --allow-ref-outside" : "") + "\nrc=$?\n"
                               "# 1 = the shard finished with some failed runs (recorded): still a success for the merge\n"
                               "if [ \"$rc\" -le 1 ]; then exit 0; fi\nexit \"$rc\"\n";
     std::string parts;
@@ -162,6 +164,7 @@ void setup_submit(CLI::App& app, Context& context) {
     cmd->add_option("--cpus-per-task", args->cpus_per_task, "threads of each task")->default_val(1);
     cmd->add_option("-o,--output", args->output, "merged results file (default: the study's \"output\")");
     cmd->add_flag("--dry-run", args->dry_run, "write the scripts, submit nothing");
+    cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->callback([args, &context] { submit(*args, context); });
 }
 

@@ -57,8 +57,19 @@ json parse_text(const std::string& text, const fs::path& file) {
 
 // Replaces every {"$ref": "file.json", ...overrides} by the referenced document (overrides merged on top).
 // `pointer` is local to `file` (for its errors); `absolute` is where the node sits in the study.
-void inline_refs(json& node, const fs::path& file, const std::string& pointer, const std::string& absolute,
-                 std::vector<fs::path>& chain, std::vector<RefOrigin>& origins) {
+struct RefContext {
+    std::vector<fs::path> chain;  // files being inlined, outermost first (canonical)
+    std::vector<RefOrigin>& origins;
+    fs::path root;                // the study's folder (canonical)
+    bool allow_outside;
+};
+
+bool inside(const fs::path& path, const fs::path& root) {
+    const auto rel = path.lexically_relative(root);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
+void inline_refs(json& node, const fs::path& file, const std::string& pointer, const std::string& absolute, RefContext& ctx) {
     if (node.is_object()) {
         auto ref = node.find("$ref");
         if (ref != node.end()) {
@@ -67,40 +78,44 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
             }
             const fs::path target = file.parent_path() / ref->get<std::string>();  // as the user would name it
             const fs::path identity = fs::weakly_canonical(target);
-            for (const auto& seen : chain) {
+            if (!ctx.allow_outside && !inside(identity, ctx.root)) {
+                throw FileInputError(file.string(), pointer + "/$ref", "\"" + ref->get<std::string>() +
+                                                                           "\" is outside the study's folder (pass --allow-ref-outside to allow it)");
+            }
+            for (const auto& seen : ctx.chain) {
                 if (seen == identity) {
                     throw FileInputError(file.string(), pointer + "/$ref", "$ref cycle: \"" + ref->get<std::string>() + "\" is already being inlined");
                 }
             }
-            if (chain.size() >= max_ref_depth) {
+            if (ctx.chain.size() >= max_ref_depth) {
                 throw FileInputError(file.string(), pointer + "/$ref", "$ref nested deeper than " + std::to_string(max_ref_depth));
             }
             json patch = node;
             patch.erase("$ref");
             json content = parse_text(read_text(target, file, pointer + "/$ref", ref->get<std::string>()), target);
-            chain.push_back(identity);
-            origins.push_back({absolute, target});
-            inline_refs(content, target, "", absolute, chain, origins);
-            chain.pop_back();
+            ctx.chain.push_back(identity);
+            ctx.origins.push_back({absolute, target});
+            inline_refs(content, target, "", absolute, ctx);
+            ctx.chain.pop_back();
             deep_merge(content, patch);
             node = std::move(content);
             // overrides may themselves hold $refs relative to the citing file
             if (node.is_object() || node.is_array()) {
                 for (auto& [key, value] : node.items()) {
                     const std::string token = "/" + escape_pointer_token(key);
-                    if (patch.contains(key)) inline_refs(value, file, pointer + token, absolute + token, chain, origins);
+                    if (patch.contains(key)) inline_refs(value, file, pointer + token, absolute + token, ctx);
                 }
             }
             return;
         }
         for (auto& [key, value] : node.items()) {
             const std::string token = "/" + escape_pointer_token(key);
-            inline_refs(value, file, pointer + token, absolute + token, chain, origins);
+            inline_refs(value, file, pointer + token, absolute + token, ctx);
         }
     } else if (node.is_array()) {
         for (std::size_t i = 0; i < node.size(); ++i) {
             const std::string token = "/" + std::to_string(i);
-            inline_refs(node[i], file, pointer + token, absolute + token, chain, origins);
+            inline_refs(node[i], file, pointer + token, absolute + token, ctx);
         }
     }
 }
@@ -267,7 +282,7 @@ std::pair<fs::path, std::string> Study::locate(const std::string& pointer) const
     return {best->file, pointer.substr(best->pointer.size())};
 }
 
-Study parse_study(const std::string& text, const fs::path& file) {
+Study parse_study(const std::string& text, const fs::path& file, const StudyOptions& options) {
     Study study;
     study.file = file;
     study.source_text = text;
@@ -275,8 +290,9 @@ Study parse_study(const std::string& text, const fs::path& file) {
     if (!study.document.is_object()) {
         throw FileInputError(file.string(), "", "expected a study object at the top level, got " + json_type_name(study.document));
     }
-    std::vector<fs::path> chain{fs::weakly_canonical(file)};
-    inline_refs(study.document, file, "", "", chain, study.refs);
+    const fs::path canonical = fs::weakly_canonical(file);
+    RefContext refs{{canonical}, study.refs, canonical.parent_path(), options.allow_ref_outside};
+    inline_refs(study.document, file, "", "", refs);
     study.sha256 = sha256_hex(canonical_dump(study.document));
 
     try {
@@ -295,8 +311,10 @@ Study parse_study(const std::string& text, const fs::path& file) {
         if (top.has("time_budget_s")) study.time_budget_s = top.number("time_budget_s", Range{.min = 0.0, .min_exclusive = true});
         if (top.has("limits")) {
             const auto limits = top.object("limits");
-            limits.only({"max_runs"});
+            limits.only({"max_runs", "max_output_bytes"});
             study.max_runs = static_cast<std::uint64_t>(limits.integer_or("max_runs", 10'000'000, Range{.min = 1}));
+            study.max_output_bytes = static_cast<std::uint64_t>(
+                limits.number_or("max_output_bytes", static_cast<double>(study.max_output_bytes), Range{.min = 1}));
         }
         if (top.has("axes")) {
             const auto axes = top.array("axes");
@@ -323,6 +341,6 @@ Study parse_study(const std::string& text, const fs::path& file) {
     return study;
 }
 
-Study load_study(const fs::path& file) { return parse_study(read_text(file, {}, ""), file); }
+Study load_study(const fs::path& file, const StudyOptions& options) { return parse_study(read_text(file, {}, ""), file, options); }
 
 }  // namespace sweep

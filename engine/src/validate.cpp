@@ -174,6 +174,13 @@ std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& r
     throw FileInputError(study.file.string(), "/model", message);
 }
 
+std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan) {
+    std::uint64_t columns = 4;  // run_id, point_hash, status, wall_s
+    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
+    for (const auto& decl : model.outputs()) columns += decl.indexed ? 8 : 1;  // a guess of 8 per indexed family
+    return plan.run_count() * columns * 8 + 64 * 1024;
+}
+
 const ParameterDecl* find_declaration(const Model& model, const ParamPath& path) {
     const Declarations decls(model);
     const auto pattern = path.pattern();
@@ -188,6 +195,11 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
         if (plan.run_count() > study.max_runs && !options.force) {
             throw InputError("/axes", "the study expands to " + std::to_string(plan.run_count()) + " runs, more than the limit of " +
                                           std::to_string(study.max_runs) + " (raise \"limits\": {\"max_runs\": N} or pass --force)");
+        }
+        const auto bytes = estimate_output_bytes(model, plan);
+        if (bytes > study.max_output_bytes && !options.force) {
+            throw InputError("/axes", "the results would take about " + std::to_string(bytes) + " bytes, more than the limit of " +
+                                          std::to_string(study.max_output_bytes) + " bytes (raise \"limits\": {\"max_output_bytes\": N} or pass --force)");
         }
         walk(decls, study.base, "", "", "/base");
         for (const auto& axis : study.axes) {

@@ -33,6 +33,7 @@ struct Study {
     std::optional<std::string> output;     // relative paths are relative to the working directory
     std::optional<double> time_budget_s;   // per run; the model's default otherwise
     std::uint64_t max_runs = 10'000'000;   // "limits": {"max_runs": N}; --force overrides
+    std::uint64_t max_output_bytes = 20'000'000'000;  // "limits": {"max_output_bytes": N}; --force overrides
 
     std::vector<RefOrigin> refs;
 
@@ -40,13 +41,19 @@ struct Study {
     std::pair<std::filesystem::path, std::string> locate(const std::string& pointer) const;
 };
 
+struct StudyOptions {
+    // A $ref may not leave the study file's folder (and its subfolders) unless allowed: a study
+    // from elsewhere must not make sweep read arbitrary files.
+    bool allow_ref_outside = false;
+};
+
 // Reads and parses a study (JSON syntax, $ref, the study's own structure). Model-specific checks
 // are sweep::validate_study's job. Throws FileInputError.
-Study load_study(const std::filesystem::path& file);
+Study load_study(const std::filesystem::path& file, const StudyOptions& options = {});
 
 // Parses a study from text (used by load_study and by tests); `file` names it in errors and is the
 // base directory for $ref.
-Study parse_study(const std::string& text, const std::filesystem::path& file);
+Study parse_study(const std::string& text, const std::filesystem::path& file, const StudyOptions& options = {});
 
 // Canonical JSON text: sorted keys, no spaces, numbers as nlohmann prints them (round-trip exact).
 std::string canonical_dump(const json& value);

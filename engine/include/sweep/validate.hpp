@@ -22,6 +22,9 @@ struct ValidateOptions {
 std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& registry);
 RunPlan validate_study(const Study& study, const Model& model, const ValidateOptions& options = {});
 
+// A rough size of the results file before compression: 8 bytes a numeric cell, plus a fixed part.
+std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan);
+
 // The declaration a parameter path is governed by (exact, or an open container above it), or
 // nullptr. Used for column units and descriptions.
 const ParameterDecl* find_declaration(const Model& model, const ParamPath& path);
