@@ -1,0 +1,457 @@
+#!/usr/bin/python3
+"""Plot a sweep results file (HDF5) as PNG; `sweep plot` runs this script.
+
+    plot.py OUT.h5 [--kind nrmm|impact|dlc|series] [-o DIR] [--run-id N] [--series NAME]
+
+  nrmm    obstacle: heat maps of CLRMIN and FOOMAX over height x approach angle, one panel per width
+  impact  train: peak impacted-coupler force vs impact speed, one line per consist (x impacted end)
+  dlc     dymol: dynamic load coefficient vs speed, one line per crossing geometry
+  series  any model: the /series history NAME of one run, against the model's time or distance
+
+Without --kind the kind follows the file's model. PNGs go to DIR (default: next to the results
+file); the paths written are printed, one a line. Bad input: `sweep: ...` on stderr, exit 2.
+Uses Debian's /usr/bin/python3 with python3-matplotlib, python3-h5py and python3-pandas.
+"""
+import argparse
+import math
+import os
+import sys
+import traceback
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sweep_results  # noqa: E402
+
+KINDS = {"nrmm": "obstacle", "impact": "train", "dlc": "dymol", "series": None}
+DEFAULT_KIND = {model: kind for kind, model in KINDS.items() if model}
+# The model's own abscissa for a history, in order of preference (time first, then distance).
+X_SERIES = ["time_s", "print_time_s", "distance_in", "cg_x_in"]
+DPI = 110
+
+
+class PlotError(Exception):
+    """Bad input: printed as `sweep: MESSAGE`, exit 2."""
+
+
+# ---- labels -------------------------------------------------------------------------------------
+
+def unit_of(df, column):
+    return df.attrs["units"].get(column, "")
+
+
+def with_unit(text, unit):
+    """An axis label with its unit; "1" (dimensionless) shows as "–"."""
+    return f"{text} ({'–' if unit == '1' else unit})" if unit else text
+
+
+def pretty(column, unit=""):
+    """`crossing.ramp_rise_in` -> `ramp rise`: the last path step, without its unit suffix."""
+    name = column.split(".")[-1]
+    if unit:
+        suffix = "_" + unit.replace("/", "_per_").replace("^", "")
+        if name.endswith(suffix):
+            name = name[: -len(suffix)]
+    return name.replace("_", " ")
+
+
+def number(value):
+    if isinstance(value, (float, np.floating)):
+        return f"{value:g}"
+    return {"true": "yes", "false": "no"}.get(value, str(value))
+
+
+def failed_note(failed):
+    return f"{failed} failed run{'s' * (failed != 1)} skipped" if failed else "no failed runs"
+
+
+def save(fig, out_dir, name):
+    path = os.path.join(out_dir, name)
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    print(path)
+    return path
+
+
+# ---- the results file ---------------------------------------------------------------------------
+
+def open_results(path):
+    try:
+        with h5py.File(path, "r") as f:
+            if sweep_results._text(f.attrs.get("format", "")) != "sweep-results":
+                raise PlotError(f"{path}: not a sweep results file (expected the attribute format = \"sweep-results\")")
+    except OSError as e:
+        reason = "no such file" if not os.path.exists(path) else str(e).split("(")[0].strip()
+        raise PlotError(f"{path}: cannot open the results file ({reason})") from None
+    return sweep_results.load(path)
+
+
+def require(df, path, kind, columns):
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise PlotError(f"{path}: --kind {kind} needs the column{'s' * (len(missing) > 1)} {', '.join(missing)} "
+                        f"(model {df.attrs['model']}; see sweep info)")
+
+
+def parameters(df):
+    """The swept columns in the study's axis order (first axis first)."""
+    names = []
+    for index, axis in enumerate(df.attrs["study"].get("axes", [])):
+        if "param" in axis:
+            names.append(axis["param"])
+        elif "zip" in axis:
+            names.extend(axis["zip"])
+        elif "cases" in axis:
+            names.append(axis.get("name", "case" if index == 0 else f"case_{index}"))
+        elif "sample" in axis:
+            names.extend(axis["sample"].get("params", {}))
+    return [c for c in names if c in df.columns]
+
+
+def case_labels(df, column):
+    """Legend text for each value of a `cases` axis column: its labels, else a digest of the case."""
+    if column + "_label" in df.columns:
+        pairs = df[[column, column + "_label"]].drop_duplicates()
+        return {int(k): v for k, v in zip(pairs[column], pairs[column + "_label"])}
+    study = df.attrs["study"]
+    for index, axis in enumerate(study.get("axes", [])):
+        if "cases" in axis and axis.get("name", "case" if index == 0 else f"case_{index}") == column:
+            return {i: describe_case(case) for i, case in enumerate(axis["cases"])}
+    return {}
+
+
+def describe_case(case):
+    """{"consist": [a, a, a, b], "impacted_car": 4} -> "3×a + b, impacted car 4"."""
+    parts = []
+    for key, value in case.items():
+        if isinstance(value, list) and all(isinstance(v, str) for v in value):
+            runs = []
+            for v in value:
+                if runs and runs[-1][0] == v:
+                    runs[-1][1] += 1
+                else:
+                    runs.append([v, 1])
+            parts.append(" + ".join(f"{n}×{v}" if n > 1 else v for v, n in runs))
+        else:
+            parts.append(f"{key.replace('_', ' ')} {value}")
+    return ", ".join(parts)
+
+
+def group_text(df, columns, values, cases):
+    parts = []
+    for column, value in zip(columns, values):
+        if column in cases:
+            parts.append(cases[column].get(int(value), f"{column} {value}"))
+        else:
+            unit = unit_of(df, column)
+            separator = ": " if number(value) in ("yes", "no") else " "
+            shown = f" {unit}" if unit not in ("", "1") else ""
+            parts.append(f"{pretty(column, unit)}{separator}{number(value)}{shown}")
+    return ", ".join(parts)
+
+
+# ---- nrmm: obstacle table heat maps --------------------------------------------------------------
+
+def cell_text(value):
+    """Table cells: about four significant digits in at most six characters."""
+    return f"{value:.0f}" if abs(value) >= 100 else f"{value:.1f}" if abs(value) >= 10 else f"{value:.2f}"
+
+
+def table_grid(rows, height, angle, heights, angles, column):
+    """(values, failed) over heights x angles; NaN where a run failed or is missing."""
+    grid = np.full((len(heights), len(angles)), np.nan)
+    failed = np.zeros(grid.shape, dtype=bool)
+    for h, a, status, v in zip(rows[height], rows[angle], rows["status"], rows[column]):
+        i, j = heights.index(h), angles.index(a)
+        failed[i, j] = status != 0
+        grid[i, j] = v if status == 0 else np.nan
+    return grid, failed
+
+
+def plot_nrmm(df, path, out_dir, stem):
+    height, angle, width = "obstacle.height_in", "obstacle.approach_angle_deg", "obstacle.width_in"
+    require(df, path, "nrmm", [height, angle, "clrmin_in", "foomax_lb"])
+    failed = int((df["status"] != 0).sum())
+    widths = sorted(df[width].unique()) if width in df.columns else [None]
+    heights, angles = sorted(df[height].unique()), sorted(df[angle].unique())
+    written = []
+    for column, title in (("clrmin_in", "CLRMIN, minimum clearance (negative: the vehicle hangs up)"),
+                          ("foomax_lb", "FOOMAX, largest tractive force needed to cross")):
+        ok = df[df["status"] == 0][column].to_numpy(dtype=float)
+        ok = ok[np.isfinite(ok)]
+        vmin, vmax = (ok.min(), ok.max()) if ok.size else (0.0, 1.0)
+        vmin, vmax = (vmin - 1, vmax + 1) if vmin == vmax else (vmin, vmax)
+        if column == "clrmin_in" and vmin < 0 < vmax:
+            # clearance changes meaning at 0: red interferes, blue clears
+            norm, cmap = matplotlib.colors.TwoSlopeNorm(0.0, vmin, vmax), plt.get_cmap("RdBu")
+        else:
+            norm, cmap = matplotlib.colors.Normalize(vmin, vmax), plt.get_cmap("YlOrRd")
+        panel_w = max(3.0, 0.62 * len(angles) + 0.9)
+        fig, axes = plt.subplots(1, len(widths), figsize=(panel_w * len(widths) + 1.3, 0.55 * len(heights) + 2.6),
+                                 squeeze=False, sharey=True, constrained_layout=True)
+        for ax, w in zip(axes[0], widths):
+            grid, bad = table_grid(df if w is None else df[df[width] == w], height, angle, heights, angles, column)
+            image = ax.imshow(np.ma.masked_invalid(grid), origin="lower", aspect="auto", cmap=cmap, norm=norm)
+            for i in range(len(heights)):
+                for j in range(len(angles)):
+                    if bad[i, j]:
+                        ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, hatch="xxx", color="0.55"))
+                        ax.text(j, i, "failed", ha="center", va="center", fontsize=7)
+                    elif np.isfinite(grid[i, j]):
+                        r, g, b, _ = cmap(norm(grid[i, j]))
+                        dark = 0.299 * r + 0.587 * g + 0.114 * b < 0.5
+                        ax.text(j, i, cell_text(grid[i, j]), ha="center", va="center", fontsize=7.5,
+                                color="white" if dark else "black")
+            ax.set_xticks(range(len(angles)), [number(a) for a in angles])
+            ax.set_yticks(range(len(heights)), [number(h) for h in heights])
+            ax.set_xlabel(with_unit("approach angle", unit_of(df, angle)))
+            if w is not None:
+                ax.set_title(f"width {number(w)} {unit_of(df, width)}".strip(), fontsize=10)
+        axes[0][0].set_ylabel(with_unit("obstacle height", unit_of(df, height)))
+        fig.colorbar(image, ax=axes[0].tolist(), label=with_unit(column, unit_of(df, column)), shrink=0.95, pad=0.02)
+        fig.suptitle(f"{df.attrs['study'].get('name', stem)}: {title}\n{failed_note(failed)}"
+                     + ("; failed cells hatched" if failed else ""), fontsize=10)
+        written.append(save(fig, out_dir, f"{stem}-{column.split('_')[0]}.png"))
+    return written
+
+
+# ---- impact and dlc: an output against speed, one line per group ---------------------------------
+
+def lines_by_group(df, x, y_values, groups, cases):
+    """[(label, group values, xs, ys)] for each combination of the group columns, ok runs only."""
+    ok = df[df["status"] == 0].assign(_y=y_values[df["status"] == 0])
+    out = []
+    keyed = ok.groupby(groups if len(groups) > 1 else groups[0], sort=True) if groups else [((), ok)]
+    for key, part in keyed:
+        key = key if isinstance(key, tuple) else (key,)
+        part = part.sort_values(x)
+        out.append((group_text(df, groups, key, cases), key, part[x].to_numpy(float), part["_y"].to_numpy(float)))
+    return out
+
+
+def merge_coincident(lines, tolerance):
+    """Curves equal within `tolerance` (same x) become one: [(xs, ys, [keys])], first-seen order."""
+    merged = []
+    for _, key, xs, ys in lines:
+        for m in merged:
+            if m[0].shape == xs.shape and np.allclose(m[0], xs) and np.allclose(m[1], ys, rtol=0, atol=tolerance):
+                m[2].append(key)
+                break
+        else:
+            merged.append((xs, ys, [key]))
+    return merged
+
+
+def plot_impact(df, path, out_dir, stem):
+    speed, force = "impact_speed_mph", "impacted_coupler_peak_buff_force_kips"
+    require(df, path, "impact", [speed, force])
+    failed = int((df["status"] != 0).sum())
+    groups = [c for c in parameters(df) if c != speed]
+    cases = {c: case_labels(df, c) for c in groups if case_labels(df, c)}
+    consist = [c for c in groups if c in cases]
+    others = [c for c in groups if c not in cases]
+    # compressive force is negative in the model (buff); its magnitude reads as "how hard"
+    lines = lines_by_group(df, speed, -df[force].to_numpy(float), consist + others, cases)
+    # Several consists (and IC = 0/1 when the impacted car is the last) give the same peak: one
+    # line for them, its legend naming them all, instead of lines hidden under each other.
+    finite = np.concatenate([ys[np.isfinite(ys)] for *_, ys in lines]) if lines else np.array([0.0])
+    tolerance = 1e-3 * max(np.ptp(finite), 1e-12)
+    merged = merge_coincident(lines, tolerance)
+    fig, ax = plt.subplots(figsize=(9, 5.8), constrained_layout=True)
+    markers = ["o", "s", "^", "D", "v", "P", "X", "*"]
+    for n, (xs, ys, keys) in enumerate(merged):
+        by_consist = {}
+        for key in keys:
+            by_consist.setdefault(key[: len(consist)], []).append(key[len(consist):])
+        label = []
+        for ckey, okeys in by_consist.items():
+            text = group_text(df, consist, ckey, cases)
+            if len(others) == 1:  # "impacted end coupled: no, yes"
+                unit = unit_of(df, others[0])
+                shown = f" {unit}" if unit not in ("", "1") else ""
+                variants = f"{pretty(others[0], unit)}: {', '.join(number(o[0]) for o in okeys)}{shown}"
+                text = f"{text} ({variants})" if text else variants
+            elif others:
+                variants = " or ".join(group_text(df, others, o, cases) for o in okeys)
+                text = f"{text} ({variants})" if text else variants
+            label.append(text)
+        ax.plot(xs, ys, "-", marker=markers[n % len(markers)], markersize=4, color=f"C{n % 10}", label="\n".join(label))
+    ax.set_xlabel(with_unit("impact speed", unit_of(df, speed)))
+    ax.set_ylabel(with_unit("peak buff (compressive) force at the impacted coupler", unit_of(df, force)))
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", title_fontsize=8,
+              title=f"{failed_note(failed)}; curves within 0.1 % of the force range drawn once")
+    ax.set_title(f"{df.attrs['study'].get('name', stem)}: impacted-coupler force vs impact speed")
+    return [save(fig, out_dir, f"{stem}-impact.png")]
+
+
+def plot_dlc(df, path, out_dir, stem):
+    speed = "speed_mph"
+    coefficients = [c for c in df.columns if c.startswith("load_coefficient_")]
+    require(df, path, "dlc", [speed] + (coefficients or ["load_coefficient_<wheel>"]))
+    failed = int((df["status"] != 0).sum())
+    wheels = ", ".join(c[len("load_coefficient_"):].upper() for c in coefficients)
+    dlc = df[coefficients].to_numpy(float).max(axis=1)
+    geometry = [c for c in parameters(df) if c != speed]
+    cases = {c: case_labels(df, c) for c in geometry if case_labels(df, c)}
+    # small multiples when one panel would hold too many lines: the last geometry axis varies
+    # within a panel, the others across panels (first axis down the rows, second across)
+    counts = [df[c].nunique() for c in geometry]
+    in_panel = geometry[-1:] if math.prod(counts) > 8 else geometry
+    across = [c for c in geometry if c not in in_panel]
+    panel_keys = sorted(df[across].drop_duplicates().itertuples(index=False, name=None)) if across else [()]
+    if len(across) == 2:
+        rows, cols = counts[0], counts[1]
+    else:
+        cols = math.ceil(math.sqrt(len(panel_keys)))
+        rows = math.ceil(len(panel_keys) / cols)
+    height = 2.3 * rows + 1.4
+    fig, axes = plt.subplots(rows, cols, figsize=(min(3.1 * cols + 1.0, 16), height), squeeze=False, sharex=True, sharey=True)
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(df[in_panel].drop_duplicates().shape[0], 1)))
+    line_keys = sorted(df[in_panel].drop_duplicates().itertuples(index=False, name=None)) if in_panel else [()]
+    for n, key in enumerate(panel_keys):
+        ax = axes.flat[n]
+        part = df
+        for c, v in zip(across, key):
+            part = part[part[c] == v]
+        for label, lkey, xs, ys in lines_by_group(part, speed, dlc[part.index], in_panel, cases):
+            ax.plot(xs, ys, "-o", markersize=3, color=colours[line_keys.index(lkey)], label=label)
+        if across:
+            ax.set_title(group_text(df, across, key, cases), fontsize=8)
+        ax.grid(True, alpha=0.3)
+    for ax in axes.flat[len(panel_keys):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel(with_unit("speed", unit_of(df, speed)))
+    for ax in axes[:, 0]:
+        ax.set_ylabel(with_unit("dynamic load coefficient", unit_of(df, coefficients[0])))
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    seen = dict(zip(labels, handles))
+    for ax in axes.flat[1 : len(panel_keys)]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    # room below for the shared legend and above for the title (matplotlib 3.6: no "outside" legends)
+    legend_rows = math.ceil(len(seen) / 6) if seen else 0
+    bottom, top = (0.55 + 0.2 * legend_rows) / height, 1 - 0.6 / height
+    fig.tight_layout(rect=(0, bottom, 1, top))
+    if seen:
+        fig.legend(seen.values(), seen.keys(), loc="lower center", ncol=min(len(seen), 6), fontsize=8,
+                   title=failed_note(failed), title_fontsize=8, frameon=False)
+    fig.suptitle(f"{df.attrs['study'].get('name', stem)}: dynamic load coefficient vs speed\n"
+                 f"(peak / static wheel load, largest of wheels {wheels})", fontsize=10)
+    return [save(fig, out_dir, f"{stem}-dlc.png")]
+
+
+# ---- series: one run's history -------------------------------------------------------------------
+
+def series_names(path):
+    with h5py.File(path, "r") as f:
+        return sorted(f["series"].keys()) if "series" in f else []
+
+
+def series_attr(path, name, key):
+    with h5py.File(path, "r") as f:
+        group = f[f"series/{name}"]
+        for obj in (group, group["values"]):
+            if key in obj.attrs:
+                return sweep_results._text(obj.attrs[key])
+    return ""
+
+
+def plot_series(df, path, out_dir, stem, name, run_id):
+    stored = series_names(path)
+    if not name:
+        raise PlotError(f"{path}: --kind series needs --series NAME (stored: {', '.join(stored) or 'none; run with outputs.series = true'})")
+    if run_id is None:
+        ok = df[df["status"] == 0]
+        if ok.empty:
+            raise PlotError(f"{path}: no ok run to plot (every run failed; see sweep info --failures)")
+        run_id = int(ok["run_id"].iloc[0])
+    try:
+        y = np.asarray(sweep_results.series(path, name, run_id), dtype=float)
+    except KeyError as e:
+        raise PlotError(e.args[0]) from None
+    row = df[df["run_id"] == run_id].iloc[0]
+    if row["status"] != 0:
+        raise PlotError(f"{path}: run {run_id} failed ({row.get('failure', '')}); it has no history to plot")
+    if y.size == 0:
+        raise PlotError(f"{path}: run {run_id} stored no values of series '{name}'")
+    x_name = next((s for s in X_SERIES if s in stored and s != name), None)
+    x = np.asarray(sweep_results.series(path, x_name, run_id), dtype=float) if x_name else np.array([])
+    per_step = y.size // x.size if x.size and y.size % x.size == 0 else 0
+    if not per_step:
+        x_name, x, per_step = None, np.arange(y.size, dtype=float), 1
+    y = y.reshape(x.size, per_step)  # print-major: several values (cars, couplers) per step
+    fig, ax = plt.subplots(figsize=(9, 5), constrained_layout=True)
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, per_step)) if per_step > 1 else ["C0"]
+    for k in range(per_step):
+        ax.plot(x, y[:, k], color=colours[k], linewidth=1.2, label=f"i = {k + 1}" if per_step > 1 else None)
+    if per_step > 1:
+        ax.legend(fontsize=8, title=series_attr(path, name, "description") or None, title_fontsize=8,
+                  ncol=math.ceil(per_step / 10))
+    ax.set_xlabel(with_unit(x_name, series_attr(path, x_name, "units")) if x_name else "sample index")
+    ax.set_ylabel(with_unit(name, series_attr(path, name, "units")))
+    ax.grid(True, alpha=0.3)
+    params = [c for c in parameters(df)]
+    cases = {c: case_labels(df, c) for c in params if case_labels(df, c)}
+    where = group_text(df, params, [row[c] for c in params], cases)
+    ax.set_title(f"{df.attrs['study'].get('name', stem)}: run {run_id}" + (f"\n{where}" if where else ""), fontsize=10)
+    return [save(fig, out_dir, f"{stem}-{name}-run{run_id}.png")]
+
+
+# ---- command line --------------------------------------------------------------------------------
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise PlotError(f"plot: {message}")
+
+
+def main(argv):
+    parser = Parser(prog="sweep plot", description=__doc__.split("\n\n")[0])
+    parser.add_argument("results")
+    parser.add_argument("--kind")
+    parser.add_argument("-o", "--output-dir")
+    parser.add_argument("--run-id", type=int)
+    parser.add_argument("--series")
+    args = parser.parse_args(argv)
+    if args.kind is not None and args.kind not in KINDS:
+        raise PlotError(f"--kind: unknown plot kind \"{args.kind}\" (expected nrmm, impact, dlc or series)")
+    df = open_results(args.results)
+    model = df.attrs["model"]
+    kind = args.kind or DEFAULT_KIND.get(model)
+    if kind is None:
+        raise PlotError(f"{args.results}: no default plot for model {model} (use --kind series --series NAME)")
+    if KINDS[kind] and KINDS[kind] != model:
+        raise PlotError(f"{args.results}: --kind {kind} plots {KINDS[kind]} results; this file is from model {model}")
+    out_dir = args.output_dir or os.path.dirname(os.path.abspath(args.results))
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        raise PlotError(f"{out_dir}: cannot create the output folder ({e.strerror})") from None
+    stem = os.path.splitext(os.path.basename(args.results))[0]
+    if kind == "nrmm":
+        plot_nrmm(df, args.results, out_dir, stem)
+    elif kind == "impact":
+        plot_impact(df, args.results, out_dir, stem)
+    elif kind == "dlc":
+        plot_dlc(df, args.results, out_dir, stem)
+    else:
+        plot_series(df, args.results, out_dir, stem, args.series, args.run_id)
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except PlotError as e:
+        print(f"sweep: {e}", file=sys.stderr)
+        sys.exit(2)
+    except Exception as e:  # a bug or an unexpected file: keep the trace, but not exit 1 ("some runs failed")
+        traceback.print_exc()
+        print(f"sweep: plot.py failed on {sys.argv[1:]}: {e}", file=sys.stderr)
+        sys.exit(2)
