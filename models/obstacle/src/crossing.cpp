@@ -150,6 +150,7 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
             out.message = fmt("MOVEB produced a non-finite position after position %.0f (SSQM = %g)", iloc, m.ssq);
             return out;
         }
+        if (m.passes_exhausted) ++out.moveb_state_failures;  // bogie/spridler states did not settle
         if (!(m.ssq <= o.moveb_abort_ssq)) {  // U14: the listing abandons the obstacle (no row)
             out.moveb_aborted = true;
             break;
@@ -158,13 +159,17 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
 
     out.positions = iloc;
     out.foo_lb = foo_sum / iloc;
-    if (out.moveb_aborted || out.forces_failures > 0) {
+    if (out.moveb_aborted || out.forces_failures > 0 || out.moveb_state_failures > 0) {
         out.flag = RowFlag::solver_failure;
-        out.message = out.moveb_aborted
-                          ? fmt("MOVEB could not place the vehicle: SSQM = %.4g in^2 > %.4g after position %.0f",
-                                out.max_moveb_ssq, o.moveb_abort_ssq, iloc)
-                          : fmt("EQSOL CANNOT SOLVE FORCE & MOMENT EQS. at %.0f positions (max sum f^2 = %.4g lb^2)",
-                                out.forces_failures, out.max_forces_ssq);
+        if (out.moveb_aborted)
+            out.message = fmt("MOVEB could not place the vehicle: SSQM = %.4g in^2 > %.4g after position %.0f",
+                              out.max_moveb_ssq, o.moveb_abort_ssq, iloc);
+        else if (out.forces_failures > 0)
+            out.message = fmt("EQSOL CANNOT SOLVE FORCE & MOMENT EQS. at %.0f positions (max sum f^2 = %.4g lb^2)",
+                              out.forces_failures, out.max_forces_ssq);
+        else
+            out.message = fmt("MOVEB bogie/spridler states did not settle within %.0f re-solves at %.0f positions",
+                              o.max_state_passes, out.moveb_state_failures);
     }
     return out;
 }

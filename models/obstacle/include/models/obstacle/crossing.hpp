@@ -42,6 +42,7 @@ struct CrossingResult {
     int forces_failures = 0;  // positions with FORCES sum f^2 above the failure threshold
     double max_moveb_ssq = 0.0;
     bool moveb_aborted = false;   // U14: the listing wrote no row then
+    int moveb_state_failures = 0; // positions where the bogie/spridler re-solves hit their cap
     std::string message;          // why the row is flagged (empty for a normal row)
     // Numerical failures that leave no usable row (RunResult outcome), empty when the row is usable.
     enum class Failure { none, timeout, diverged, too_many_positions } failure = Failure::none;
