@@ -118,3 +118,23 @@ TEST(ObstacleModel, RunIsPureAndRepeatable) {
     ASSERT_EQ(a.scalars.size(), b.scalars.size());
     for (std::size_t i = 0; i < a.scalars.size(); ++i) EXPECT_EQ(a.scalars[i].value, b.scalars[i].value);
 }
+
+TEST(ObstacleModel, OptionsSwitchTheUncertainReadings) {
+    // U17: a substituted spridler on its own profile rides lower than on the big-wheel profile
+    const auto support = run("m60a1", 60.0, 112.0, 141.6);
+    const auto own = run("m60a1", 60.0, 112.0, 141.6, {{"options", {{"spridler_profile", "own"}}}});
+    ASSERT_TRUE(support.ok());
+    ASSERT_TRUE(own.ok());
+    EXPECT_NE(output(own, "clrmin_in"), output(support, "clrmin_in"));
+    // U1: RAF weights only negative FSUM, so it cannot change FOOMAX
+    const auto raf1 = run("m151", 33.46, 164.0, 29.88, {{"options", {{"raf", 1.0}}}});
+    const auto raf05 = run("m151", 33.46, 164.0, 29.88);
+    EXPECT_EQ(output(raf1, "foomax_lb"), output(raf05, "foomax_lb"));
+    EXPECT_LT(output(raf1, "foo_lb"), output(raf05, "foo_lb"));
+    // E2: the bottom check changes a 3.15 in, 248 deg, 20 in ditch (opening 22.5 in: case D1, whose
+    // 5.7 in sag exceeds the depth in legacy mode): the wheels no longer sink below the bottom
+    const auto legacy = run("m151", 3.15, 248.0, 20.0);
+    const auto fixed = run("m151", 3.15, 248.0, 20.0, {{"options", {{"ditch_bottom_check", true}}}});
+    EXPECT_NE(output(legacy, "foomax_lb"), output(fixed, "foomax_lb"));
+    EXPECT_GT(output(fixed, "clrmin_in"), output(legacy, "clrmin_in"));
+}
