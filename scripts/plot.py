@@ -70,9 +70,11 @@ def failed_note(failed):
     return f"{failed} failed run{'s' * (failed != 1)} skipped" if failed else "no failed runs"
 
 
-def save(fig, out_dir, name):
+def save(fig, out_dir, name, description):
+    """Writes the PNG; `description` (what, from which file, failures) goes into its tEXt chunk."""
     path = os.path.join(out_dir, name)
-    fig.savefig(path, dpi=DPI)
+    fig.savefig(path, dpi=DPI, metadata={"Title": os.path.splitext(name)[0], "Description": description,
+                                         "Software": "sweep scripts/plot.py"})
     plt.close(fig)
     print(path)
     return path
@@ -81,6 +83,10 @@ def save(fig, out_dir, name):
 # ---- the results file ---------------------------------------------------------------------------
 
 def open_results(path):
+    if os.path.isdir(path):
+        raise PlotError(f"{path}: is a folder, not a results file (a journal of a study still running? see sweep info)")
+    if os.path.isfile(path) and not h5py.is_hdf5(path):
+        raise PlotError(f"{path}: not an HDF5 file (expected a sweep results file, OUT.h5)")
     try:
         with h5py.File(path, "r") as f:
             if sweep_results._text(f.attrs.get("format", "")) != "sweep-results":
@@ -201,7 +207,8 @@ def plot_nrmm(df, path, out_dir, stem):
                 for j in range(len(angles)):
                     if bad[i, j]:
                         ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, hatch="xxx", color="0.55"))
-                        ax.text(j, i, "failed", ha="center", va="center", fontsize=7)
+                        ax.text(j, i, "failed", ha="center", va="center", fontsize=7,
+                                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none"))
                     elif np.isfinite(grid[i, j]):
                         r, g, b, _ = cmap(norm(grid[i, j]))
                         dark = 0.299 * r + 0.587 * g + 0.114 * b < 0.5
@@ -216,7 +223,8 @@ def plot_nrmm(df, path, out_dir, stem):
         fig.colorbar(image, ax=axes[0].tolist(), label=with_unit(column, unit_of(df, column)), shrink=0.95, pad=0.02)
         fig.suptitle(f"{df.attrs['study'].get('name', stem)}: {title}\n{failed_note(failed)}"
                      + ("; failed cells hatched" if failed else ""), fontsize=10)
-        written.append(save(fig, out_dir, f"{stem}-{column.split('_')[0]}.png"))
+        written.append(save(fig, out_dir, f"{stem}-{column.split('_')[0]}.png",
+                            f"nrmm {column} of {path}: {failed_note(failed)}"))
     return written
 
 
@@ -287,7 +295,7 @@ def plot_impact(df, path, out_dir, stem):
     ax.legend(fontsize=8, loc="upper left", title_fontsize=8,
               title=f"{failed_note(failed)}; curves within 0.1 % of the force range drawn once")
     ax.set_title(f"{df.attrs['study'].get('name', stem)}: impacted-coupler force vs impact speed")
-    return [save(fig, out_dir, f"{stem}-impact.png")]
+    return [save(fig, out_dir, f"{stem}-impact.png", f"impact of {path}: {failed_note(failed)}")]
 
 
 def plot_dlc(df, path, out_dir, stem):
@@ -344,7 +352,7 @@ def plot_dlc(df, path, out_dir, stem):
                    title=failed_note(failed), title_fontsize=8, frameon=False)
     fig.suptitle(f"{df.attrs['study'].get('name', stem)}: dynamic load coefficient vs speed\n"
                  f"(peak / static wheel load, largest of wheels {wheels})", fontsize=10)
-    return [save(fig, out_dir, f"{stem}-dlc.png")]
+    return [save(fig, out_dir, f"{stem}-dlc.png", f"dlc of {path}: {failed_note(failed)}")]
 
 
 # ---- series: one run's history -------------------------------------------------------------------
@@ -389,11 +397,11 @@ def plot_series(df, path, out_dir, stem, name, run_id):
     y = y.reshape(x.size, per_step)  # print-major: several values (cars, couplers) per step
     fig, ax = plt.subplots(figsize=(9, 5), constrained_layout=True)
     colours = plt.cm.viridis(np.linspace(0.0, 0.9, per_step)) if per_step > 1 else ["C0"]
+    description = series_attr(path, name, "description")
     for k in range(per_step):
-        ax.plot(x, y[:, k], color=colours[k], linewidth=1.2, label=f"i = {k + 1}" if per_step > 1 else None)
-    if per_step > 1:
-        ax.legend(fontsize=8, title=series_attr(path, name, "description") or None, title_fontsize=8,
-                  ncol=math.ceil(per_step / 10))
+        ax.plot(x, y[:, k], color=colours[k], linewidth=1.2, label=f"i = {k + 1}" if per_step > 1 else description)
+    if per_step > 1 or description:
+        ax.legend(fontsize=8, title=description if per_step > 1 else None, title_fontsize=8, ncol=math.ceil(per_step / 10))
     ax.set_xlabel(with_unit(x_name, series_attr(path, x_name, "units")) if x_name else "sample index")
     ax.set_ylabel(with_unit(name, series_attr(path, name, "units")))
     ax.grid(True, alpha=0.3)
@@ -401,7 +409,7 @@ def plot_series(df, path, out_dir, stem, name, run_id):
     cases = {c: case_labels(df, c) for c in params if case_labels(df, c)}
     where = group_text(df, params, [row[c] for c in params], cases)
     ax.set_title(f"{df.attrs['study'].get('name', stem)}: run {run_id}" + (f"\n{where}" if where else ""), fontsize=10)
-    return [save(fig, out_dir, f"{stem}-{name}-run{run_id}.png")]
+    return [save(fig, out_dir, f"{stem}-{name}-run{run_id}.png", f"series {name} of run {run_id} of {path}")]
 
 
 # ---- command line --------------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include "cli.hpp"
@@ -49,7 +50,7 @@ int run_child(const std::vector<std::string>& args) {
 void setup_plot(CLI::App& app, Context& context) {
     struct Args {
         std::string results, kind, output_dir, series;
-        long long run_id = -1;
+        std::optional<long long> run_id;  // plot.py says when the file has no such run
     };
     auto args = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("plot", "plot a results file as PNG (scripts/plot.py, Debian matplotlib)");
@@ -58,8 +59,7 @@ void setup_plot(CLI::App& app, Context& context) {
                     "nrmm (obstacle table heat maps), impact (train coupler force vs speed), dlc (DYMOL load "
                     "coefficient vs speed) or series (one run's history); default: from the file's model");
     cmd->add_option("-o,--output-dir", args->output_dir, "folder for the PNG files (default: next to the results file)");
-    cmd->add_option("--run-id", args->run_id, "run whose history --kind series plots (default: the first ok run)")
-        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--run-id", args->run_id, "run whose history --kind series plots (default: the first ok run)");
     cmd->add_option("--series", args->series, "the /series name --kind series plots");
     cmd->callback([args, &context] {
         if (access(python, X_OK) != 0) {
@@ -72,7 +72,7 @@ void setup_plot(CLI::App& app, Context& context) {
         std::vector<std::string> argv{python, script.string(), args->results};
         if (!args->kind.empty()) argv.insert(argv.end(), {"--kind", args->kind});
         if (!args->output_dir.empty()) argv.insert(argv.end(), {"-o", args->output_dir});
-        if (args->run_id >= 0) argv.insert(argv.end(), {"--run-id", std::to_string(args->run_id)});
+        if (args->run_id) argv.insert(argv.end(), {"--run-id", std::to_string(*args->run_id)});
         if (!args->series.empty()) argv.insert(argv.end(), {"--series", args->series});
         context.exit_code = run_child(argv);
     });
