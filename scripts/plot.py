@@ -23,6 +23,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -220,7 +221,13 @@ def plot_nrmm(df, path, out_dir, stem):
             if w is not None:
                 ax.set_title(f"width {number(w)} {unit_of(df, width)}".strip(), fontsize=10)
         axes[0][0].set_ylabel(with_unit("obstacle height", unit_of(df, height)))
-        fig.colorbar(image, ax=axes[0].tolist(), label=with_unit(column, unit_of(df, column)), shrink=0.95, pad=0.02)
+        bar = fig.colorbar(image, ax=axes[0].tolist(), label=with_unit(column, unit_of(df, column)), shrink=0.95, pad=0.02)
+        if isinstance(norm, matplotlib.colors.TwoSlopeNorm):  # ticks on both halves, whatever their lengths
+            locator = matplotlib.ticker.MaxNLocator(4)
+            ticks = [t for t in locator.tick_values(vmin, 0.0) if vmin <= t < 0] + \
+                    [t for t in locator.tick_values(0.0, vmax) if 0 <= t <= vmax]
+            bar.set_ticks(ticks)
+            bar.ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
         fig.suptitle(f"{df.attrs['study'].get('name', stem)}: {title}\n{failed_note(failed)}"
                      + ("; failed cells hatched" if failed else ""), fontsize=10)
         written.append(save(fig, out_dir, f"{stem}-{column.split('_')[0]}.png",
@@ -243,16 +250,25 @@ def lines_by_group(df, x, y_values, groups, cases):
 
 
 def merge_coincident(lines, tolerance):
-    """Curves equal within `tolerance` (same x) become one: [(xs, ys, [keys])], first-seen order."""
-    merged = []
+    """Curves that agree within `tolerance` wherever both have a point become one curve through
+    all their points: [(xs, ys, [keys])] in first-seen order. A failed run leaves a gap, not a
+    separate curve."""
+    merged = []  # [{x: y}, [keys]]
     for _, key, xs, ys in lines:
+        points = {x: y for x, y in zip(xs, ys) if np.isfinite(y)}
         for m in merged:
-            if m[0].shape == xs.shape and np.allclose(m[0], xs) and np.allclose(m[1], ys, rtol=0, atol=tolerance):
-                m[2].append(key)
+            common = m[0].keys() & points.keys()
+            if common and all(abs(m[0][x] - points[x]) <= tolerance for x in common):
+                m[0].update(points)
+                m[1].append(key)
                 break
         else:
-            merged.append((xs, ys, [key]))
-    return merged
+            merged.append([points, [key]])
+    out = []
+    for points, keys in merged:
+        xs = np.array(sorted(points))
+        out.append((xs, np.array([points[x] for x in xs]), keys))
+    return out
 
 
 def plot_impact(df, path, out_dir, stem):
@@ -295,7 +311,8 @@ def plot_impact(df, path, out_dir, stem):
     ax.legend(fontsize=8, loc="upper left", title_fontsize=8,
               title=f"{failed_note(failed)}; curves within 0.1 % of the force range drawn once")
     ax.set_title(f"{df.attrs['study'].get('name', stem)}: impacted-coupler force vs impact speed")
-    return [save(fig, out_dir, f"{stem}-impact.png", f"impact of {path}: {failed_note(failed)}")]
+    curves = " | ".join(h.get_label().replace("\n", " & ") for h in ax.get_lines())
+    return [save(fig, out_dir, f"{stem}-impact.png", f"impact of {path}: {failed_note(failed)}; {len(merged)} curves: {curves}")]
 
 
 def plot_dlc(df, path, out_dir, stem):
@@ -352,7 +369,8 @@ def plot_dlc(df, path, out_dir, stem):
                    title=failed_note(failed), title_fontsize=8, frameon=False)
     fig.suptitle(f"{df.attrs['study'].get('name', stem)}: dynamic load coefficient vs speed\n"
                  f"(peak / static wheel load, largest of wheels {wheels})", fontsize=10)
-    return [save(fig, out_dir, f"{stem}-dlc.png", f"dlc of {path}: {failed_note(failed)}")]
+    shape = f"{len(panel_keys)} panels x {len(line_keys)} lines"
+    return [save(fig, out_dir, f"{stem}-dlc.png", f"dlc of {path}: {failed_note(failed)}; {shape}")]
 
 
 # ---- series: one run's history -------------------------------------------------------------------

@@ -141,7 +141,17 @@ class Plots(unittest.TestCase):
         paths = self.written(self.plot("impact", "--kind", "impact"))
         self.assertEqual(paths, [os.path.join(self.dir, "png", "impact-impact.png")])
         self.assert_png(paths[0])
-        self.assertEqual(self.description(paths[0]), f"impact of {self.results['impact']}: no failed runs")
+        description = self.description(paths[0])
+        self.assertTrue(description.startswith(f"impact of {self.results['impact']}: no failed runs; "), description)
+        # every consist is named once, with both IC values; consists whose peaks coincide share a curve
+        curves = description.split(" curves: ")[1].split(" | ")
+        self.assertEqual(int(description.split("; ")[1].split()[0]), len(curves))
+        named = [c for curve in curves for c in curve.split(" & ")]
+        self.assertEqual(sorted(named), sorted([
+            "tank-loaded + box-empty, impacted car 2 (impacted end coupled: no, yes)",
+            "3×tank-loaded + box-empty, impacted car 4 (impacted end coupled: no, yes)",
+            "5×tank-loaded + box-empty, impacted car 6 (impacted end coupled: no, yes)",
+            "2×tank-loaded, impacted car 2 (impacted end coupled: no, yes)"]))
 
     def test_failed_runs_are_counted(self):
         # a copy of the real impact and dlc results with three runs marked failed (status 1):
@@ -156,13 +166,16 @@ class Plots(unittest.TestCase):
             result = run(["plot", doctored, "-o", os.path.join(self.dir, "doctored")], binary=SWEEP, check=0)
             (path,) = self.written(result)
             self.assert_png(path)
-            self.assertEqual(self.description(path), f"{key} of {doctored}: 3 failed runs skipped")
+            self.assertTrue(self.description(path).startswith(f"{key} of {doctored}: 3 failed runs skipped; "), self.description(path))
+            if key == "impact":  # a failed point leaves a gap in its curve, not a curve of its own
+                self.assertIn("; 3 curves: ", self.description(path))
 
     def test_dlc_small_multiples(self):
         paths = self.written(self.plot("dlc"))
         self.assertEqual(paths, [os.path.join(self.dir, "png", "dlc-dlc.png")])
         # 4 ramp rises x 4 rail heights: 16 panels, so a tall figure
         self.assert_png(paths[0], min_width=1200, min_height=1000)
+        self.assertEqual(self.description(paths[0]), f"dlc of {self.results['dlc']}: no failed runs; 16 panels x 3 lines")
 
     def test_series_of_one_run(self):
         cases = [("nrmm-series", "clearance_in", "3"), ("impact-series", "coupler_force_kips", "5"),
