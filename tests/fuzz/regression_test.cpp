@@ -36,7 +36,10 @@ int replay(const std::string& target, Entry entry) {
         SCOPED_TRACE(input.string());
         fs::path expected_file = input;
         expected_file += ".expected";
-        ASSERT_TRUE(fs::exists(expected_file)) << "every regression input needs its .expected outcome";
+        if (!fs::exists(expected_file)) {
+            ADD_FAILURE() << "every regression input needs its .expected outcome";
+            continue;
+        }
         EXPECT_EQ(entry(slurp(input)), trim_newline(slurp(expected_file)));
         ++count;
     }
@@ -44,17 +47,19 @@ int replay(const std::string& target, Entry entry) {
 }
 
 TEST(FuzzRegression, Study) {
-    replay("study", [](const std::string& s) { return sweep::fuzz::study(s); });
+    if (replay("study", [](const std::string& s) { return sweep::fuzz::study(s); }) == 0) GTEST_SKIP() << "no regression inputs";
 }
 
 TEST(FuzzRegression, Importers) {
+    int count = 0;
     for (const char* name : {"train-deck", "dymol-deck", "obs78b-vehicle", "obs78b-terrain"}) {
-        replay(name, [&](const std::string& s) { return sweep::fuzz::importer(name, s); });
+        count += replay(name, [&](const std::string& s) { return sweep::fuzz::importer(name, s); });
     }
+    if (count == 0) GTEST_SKIP() << "no regression inputs";
 }
 
 TEST(FuzzRegression, Results) {
-    replay("results", [](const std::string& s) { return sweep::fuzz::results(s); });
+    if (replay("results", [](const std::string& s) { return sweep::fuzz::results(s); }) == 0) GTEST_SKIP() << "no regression inputs";
 }
 
 // The entry points themselves: a good input is accepted and a bad one comes back as its message,
