@@ -180,6 +180,37 @@ class GridStudy(TempDirTest):
             # the grid axis is slowest: both labels see the same 30 samples
             self.assertEqual(list(df["mass_kg"][:30]), list(df["mass_kg"][30:]))
 
+    def test_progress_is_one_updating_line_on_a_terminal_and_decile_lines_otherwise(self):
+        import pty
+        study = self.write_study("p.json", {"model": "oscillator", "base": {"sleep_s": 0.02},
+                                            "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.1, "num": 40}}]})
+        master, slave = pty.openpty()
+        process = subprocess.Popen([TESTBIN, "run", study, "-o", self.path("tty.h5"), "-j", "2"], stdin=slave, stdout=slave,
+                                   stderr=slave, close_fds=True)
+        os.close(slave)
+        output = b""
+        while True:
+            try:
+                chunk = os.read(master, 4096)
+            except OSError:
+                break
+            if not chunk:
+                break
+            output += chunk
+        process.wait()
+        os.close(master)
+        text = output.decode()
+        self.assertEqual(process.returncode, 0, text)
+        self.assertIn("\r\x1b[K", text)  # redrawn in place
+        self.assertIn("40/40 runs (100 %), 0 failed", text)
+        self.assertRegex(text, r"runs/s, ETA \d+ s")
+        self.assertLessEqual(text.count("\n"), 3)  # the progress line, the summary: not a line per run
+        piped = run(["run", study, "-o", self.path("pipe.h5"), "-j", "2"], check=0).stderr.splitlines()
+        progress = [l for l in piped if "runs (" in l]
+        self.assertEqual(len(progress), 10, piped)  # about every 10 %
+        self.assertTrue(progress[-1].startswith("sweep: 40/40 runs (100 %), 0 failed"))
+        self.assertEqual(run(["run", study, "-o", self.path("quiet.h5"), "-q"], check=0).stderr, "")
+
     def test_existing_output_needs_force(self):
         study = self.write_study("grid.json", GRID)
         out = self.path("grid.h5")
