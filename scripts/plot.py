@@ -102,7 +102,7 @@ def require(df, path, kind, columns):
     missing = [c for c in columns if c not in df.columns]
     if missing:
         raise PlotError(f"{path}: --kind {kind} needs the column{'s' * (len(missing) > 1)} {', '.join(missing)} "
-                        f"(model {df.attrs['model']}; see sweep info)")
+                        f"(this study sweeps {', '.join(parameters(df)) or 'nothing'}; see sweep info)")
 
 
 def parameters(df):
@@ -335,8 +335,9 @@ def plot_dlc(df, path, out_dir, stem):
     else:
         cols = math.ceil(math.sqrt(len(panel_keys)))
         rows = math.ceil(len(panel_keys) / cols)
-    height = 2.3 * rows + 1.4
-    fig, axes = plt.subplots(rows, cols, figsize=(min(3.1 * cols + 1.0, 16), height), squeeze=False, sharex=True, sharey=True)
+    height = max(2.3 * rows + 1.4, 5.5)
+    width = max(min(3.1 * cols + 1.0, 16), 8.0)
+    fig, axes = plt.subplots(rows, cols, figsize=(width, height), squeeze=False, sharex=True, sharey=True)
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, max(df[in_panel].drop_duplicates().shape[0], 1)))
     line_keys = sorted(df[in_panel].drop_duplicates().itertuples(index=False, name=None)) if in_panel else [()]
     for n, key in enumerate(panel_keys):
@@ -356,13 +357,14 @@ def plot_dlc(df, path, out_dir, stem):
     for ax in axes[:, 0]:
         ax.set_ylabel(with_unit("dynamic load coefficient", unit_of(df, coefficients[0])))
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    seen = dict(zip(labels, handles))
+    seen = {lab: h for lab, h in zip(labels, handles) if lab}
     for ax in axes.flat[1 : len(panel_keys)]:
         for h, lab in zip(*ax.get_legend_handles_labels()):
-            seen.setdefault(lab, h)
+            if lab:
+                seen.setdefault(lab, h)
     # room below for the shared legend and above for the title (matplotlib 3.6: no "outside" legends)
     legend_rows = math.ceil(len(seen) / 6) if seen else 0
-    bottom, top = (0.55 + 0.2 * legend_rows) / height, 1 - 0.6 / height
+    bottom, top = (0.4 + 0.2 * legend_rows) / height, 1 - 0.6 / height
     fig.tight_layout(rect=(0, bottom, 1, top))
     if seen:
         fig.legend(seen.values(), seen.keys(), loc="lower center", ncol=min(len(seen), 6), fontsize=8,

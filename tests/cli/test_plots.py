@@ -37,10 +37,15 @@ def study_copy(folder, name, edit, as_name):
     return path
 
 
-def with_series(*axes):
-    """An edit: outputs.series on, and axis k reduced to the values given for it (None: as is)."""
+def with_series(*axes, unlabel=False):
+    """An edit: outputs.series on, axis k reduced to the values given for it (None: as is), and
+    with `unlabel` the cases axes without their name and labels."""
     def edit(study):
         study["outputs"] = {"series": True}
+        for axis in study["axes"]:
+            if unlabel and "cases" in axis:
+                axis.pop("name", None)
+                axis.pop("labels", None)
         for axis, values in zip(study["axes"], axes):
             if values is not None:
                 axis.pop("range", None)
@@ -60,7 +65,8 @@ class Plots(unittest.TestCase):
             "dlc": os.path.join(CONFIGS, "dymol-crossing-geometry-speed.json"),
             # the same studies with their histories, fewer runs
             "nrmm-series": study_copy(cls.dir, "nrmm-table-m151", with_series(None, [112, 164], [29.88]), "nrmm-series"),
-            "impact-series": study_copy(cls.dir, "train-impact-speed-consist", with_series([6, 10], None, [False]), "impact-series"),
+            "impact-series": study_copy(cls.dir, "train-impact-speed-consist", with_series([6, 10], None, [False], unlabel=True),
+                                        "impact-series"),
             "dlc-series": study_copy(cls.dir, "dymol-crossing-geometry-speed", with_series([1.0], [0.5], [1.5], [20, 50]),
                                      "dlc-series"),
             # a 100 in step at 248 deg: runs 69 and 70 step toward OBS78B's 200000-position limit
@@ -147,11 +153,21 @@ class Plots(unittest.TestCase):
         curves = description.split(" curves: ")[1].split(" | ")
         self.assertEqual(int(description.split("; ")[1].split()[0]), len(curves))
         named = [c for curve in curves for c in curve.split(" & ")]
-        self.assertEqual(sorted(named), sorted([
-            "tank-loaded + box-empty, impacted car 2 (impacted end coupled: no, yes)",
-            "3×tank-loaded + box-empty, impacted car 4 (impacted end coupled: no, yes)",
-            "5×tank-loaded + box-empty, impacted car 6 (impacted end coupled: no, yes)",
-            "2×tank-loaded, impacted car 2 (impacted end coupled: no, yes)"]))
+        with open(os.path.join(CONFIGS, "train-impact-speed-consist.json")) as f:
+            labels = next(axis["labels"] for axis in json.load(f)["axes"] if "cases" in axis)
+        self.assertEqual(sorted(named), sorted(f"{label} (impacted end coupled: no, yes)" for label in labels))
+
+    def test_unlabelled_cases_are_described(self):
+        # impact-series drops the consist axis's name and labels: the legend describes each case
+        result = self.plot("impact-series", "--kind", "impact")
+        (path,) = self.written(result)
+        self.assert_png(path)
+        curves = self.description(path).split(" curves: ")[1].replace(" & ", " | ").split(" | ")
+        self.assertEqual(sorted(curves), sorted([
+            "tank-loaded + box-empty, impacted car 2 (impacted end coupled: no)",
+            "3×tank-loaded + box-empty, impacted car 4 (impacted end coupled: no)",
+            "5×tank-loaded + box-empty, impacted car 6 (impacted end coupled: no)",
+            "2×tank-loaded, impacted car 2 (impacted end coupled: no)"]))
 
     def test_failed_runs_are_counted(self):
         # a copy of the real impact and dlc results with three runs marked failed (status 1):
