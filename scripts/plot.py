@@ -19,12 +19,7 @@ import sys
 import traceback
 
 import h5py
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
-import matplotlib.ticker  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sweep_results  # noqa: E402
@@ -34,6 +29,20 @@ DEFAULT_KIND = {model: kind for kind, model in KINDS.items() if model}
 # The model's own abscissa for a history, in order of preference (time first, then distance).
 X_SERIES = ["time_s", "print_time_s", "distance_in", "cg_x_in"]
 DPI = 110
+
+
+matplotlib = plt = None  # imported by use_matplotlib() once the input is known good: it takes a second
+
+
+def use_matplotlib():
+    global matplotlib, plt
+    if plt is None:
+        import matplotlib as mpl
+        mpl.use("Agg")
+        import matplotlib.colors  # noqa: F401  (the submodules used below)
+        import matplotlib.pyplot
+        import matplotlib.ticker  # noqa: F401
+        matplotlib, plt = mpl, matplotlib.pyplot
 
 
 class PlotError(Exception):
@@ -181,6 +190,7 @@ def table_grid(rows, height, angle, heights, angles, column):
 
 
 def plot_nrmm(df, path, out_dir, stem):
+    use_matplotlib()
     height, angle, width = "obstacle.height_in", "obstacle.approach_angle_deg", "obstacle.width_in"
     require(df, path, "nrmm", [height, angle, "clrmin_in", "foomax_lb"])
     failed = int((df["status"] != 0).sum())
@@ -272,6 +282,7 @@ def merge_coincident(lines, tolerance):
 
 
 def plot_impact(df, path, out_dir, stem):
+    use_matplotlib()
     speed, force = "impact_speed_mph", "impacted_coupler_peak_buff_force_kips"
     require(df, path, "impact", [speed, force])
     failed = int((df["status"] != 0).sum())
@@ -316,6 +327,7 @@ def plot_impact(df, path, out_dir, stem):
 
 
 def plot_dlc(df, path, out_dir, stem):
+    use_matplotlib()
     speed = "speed_mph"
     coefficients = [c for c in df.columns if c.startswith("load_coefficient_")]
     require(df, path, "dlc", [speed] + (coefficients or ["load_coefficient_<wheel>"]))
@@ -415,6 +427,7 @@ def plot_series(df, path, out_dir, stem, name, run_id):
     if not per_step:
         x_name, x, per_step = None, np.arange(y.size, dtype=float), 1
     y = y.reshape(x.size, per_step)  # print-major: several values (cars, couplers) per step
+    use_matplotlib()
     fig, ax = plt.subplots(figsize=(9, 5), constrained_layout=True)
     colours = plt.cm.viridis(np.linspace(0.0, 0.9, per_step)) if per_step > 1 else ["C0"]
     description = series_attr(path, name, "description")
