@@ -52,8 +52,6 @@ h5::Handle open_dataset(hid_t parent, const std::string& name, const std::string
     return h5::Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "opening " + what);
 }
 
-json attrs_of(hid_t object);
-
 void scan(Part& part, const Study& study, const Model& model, std::map<std::string, ColumnSchema>& schema,
           std::vector<layout::Failure>& failures) {
     const std::string p = part.path.string();
@@ -71,7 +69,7 @@ void scan(Part& part, const Study& study, const Model& model, std::map<std::stri
     }
     if (h5::exists(file.id(), "provenance")) {
         h5::Handle prov = h5::open_group(file.id(), "provenance", p);
-        part.provenance = attrs_of(prov.id());
+        part.provenance = layout::read_attrs(prov.id());
     }
     h5::Handle runs = h5::open_group(file.id(), "runs", p);
     for (const auto& name : h5::member_names(runs.id(), p)) {
@@ -98,21 +96,6 @@ void scan(Part& part, const Study& study, const Model& model, std::map<std::stri
         const auto message = h5::read_strings(messages.id(), p);
         for (std::size_t i = 0; i < id.size(); ++i) failures.emplace_back(static_cast<std::uint64_t>(id[i]), outcome[i], message[i]);
     }
-}
-
-json attrs_of(hid_t object) {
-    json out = json::object();
-    H5O_info_t info;
-    if (H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS) < 0) return out;
-    for (hsize_t i = 0; i < info.num_attrs; ++i) {
-        const ssize_t size = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        if (size < 0) continue;
-        std::string name(static_cast<std::size_t>(size), '\0');
-        H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
-        if (auto number = h5::read_attr_number(object, name)) out[name] = *number;
-        else out[name] = h5::read_attr_string(object, name);
-    }
-    return out;
 }
 
 using Buffer = std::variant<std::vector<double>, std::vector<std::int64_t>, std::vector<std::uint64_t>, std::vector<std::int8_t>,

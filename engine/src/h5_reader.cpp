@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "h5.hpp"
+#include "layout.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep {
@@ -30,26 +31,6 @@ Opened open_results(const fs::path& path) {
 
 h5::Handle open_dataset(hid_t parent, const std::string& name, const std::string& what) {
     return h5::Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "opening " + what);
-}
-
-json read_attrs(hid_t object) {
-    json out = json::object();
-    H5O_info_t info;
-    if (H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS) < 0) return out;
-    for (hsize_t i = 0; i < info.num_attrs; ++i) {
-        const ssize_t size = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        if (size < 0) continue;
-        std::string name(static_cast<std::size_t>(size), '\0');
-        H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
-        if (auto number = h5::read_attr_number(object, name)) {
-            const double v = *number;
-            if (v == static_cast<double>(static_cast<std::int64_t>(v))) out[name] = static_cast<std::int64_t>(v);
-            else out[name] = v;
-        } else {
-            out[name] = h5::read_attr_string(object, name);
-        }
-    }
-    return out;
 }
 
 std::string format_double(double v) {
@@ -88,7 +69,7 @@ ResultsSummary read_summary(const fs::path& path) {
     }
     if (h5::exists(o.file.id(), "provenance")) {
         h5::Handle prov = h5::open_group(o.file.id(), "provenance", path.string());
-        s.provenance = read_attrs(prov.id());
+        s.provenance = layout::read_attrs(prov.id());
     }
     for (const auto& name : h5::member_names(o.runs.id(), path.string())) {
         h5::Handle d = open_dataset(o.runs.id(), name, path.string() + ": /runs/" + name);

@@ -21,6 +21,26 @@ void write_attrs(hid_t object, const nlohmann::json& attrs) {
     }
 }
 
+nlohmann::json read_attrs(hid_t object) {
+    nlohmann::json out = nlohmann::json::object();
+    H5O_info_t info;
+    if (H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS) < 0) return out;
+    for (hsize_t i = 0; i < info.num_attrs; ++i) {
+        const ssize_t size = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        if (size < 0) continue;
+        std::string name(static_cast<std::size_t>(size), '\0');
+        H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
+        if (auto number = h5::read_attr_number(object, name)) {
+            const double v = *number;
+            if (v == static_cast<double>(static_cast<std::int64_t>(v))) out[name] = static_cast<std::int64_t>(v);
+            else out[name] = v;
+        } else {
+            out[name] = h5::read_attr_string(object, name);
+        }
+    }
+    return out;
+}
+
 h5::Handle write_header(const h5::File& file, const Study& study, const Model& model, const RunPlan& plan,
                         const Selection& selection, std::uint64_t rows, bool complete, const nlohmann::json& provenance) {
     const hid_t root = file.id();

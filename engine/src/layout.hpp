@@ -22,6 +22,8 @@ using Failure = std::tuple<std::uint64_t, std::string, std::string>;  // run_id,
 h5::Handle write_header(const h5::File& file, const Study& study, const Model& model, const RunPlan& plan,
                         const Selection& selection, std::uint64_t rows, bool complete, const nlohmann::json& provenance);
 void write_attrs(hid_t object, const nlohmann::json& attrs);
+// Every attribute of an object: numbers (integral ones as integers) and strings.
+nlohmann::json read_attrs(hid_t object);
 void write_failures(const h5::File& file, std::vector<Failure> failures);
 // N-D views of gridded outputs when the file is a whole study over a pure numeric grid.
 void write_tables(const h5::File& file, const Model& model, const RunPlan& plan, const Selection& selection);
