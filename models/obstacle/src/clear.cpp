@@ -1,6 +1,7 @@
 // CLEAR [L2914-3149] (ALGORITHM.md Sec. 7). Both profiles are polylines, so the extremes of the
 // vertical gap are at breakpoints of one or the other: (a) the vehicle above each obstacle
 // breakpoint, (b) the obstacle below each vehicle breakpoint, (c) the hitch.
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -11,6 +12,28 @@ namespace sweep::obstacle {
 namespace {
 
 inline constexpr double no_point_below = 1000.0;  // U3: CLO sentinel (the only one that can survive)
+
+// Vehicle points of one position: on the stack for the usual few points (CLEAR runs at every
+// position, a heap block per array there was measurable), on the heap beyond.
+class Points {
+public:
+    explicit Points(std::size_t n) {
+        if (n > inline_points) {
+            heap_.resize(n);
+            data_ = heap_.data();
+        }
+    }
+    Points(const Points&) = delete;
+    Points& operator=(const Points&) = delete;
+    double& operator[](std::size_t i) { return data_[i]; }
+    double operator[](std::size_t i) const { return data_[i]; }
+
+private:
+    static constexpr std::size_t inline_points = 32;
+    std::array<double, inline_points> stack_;  // written before read
+    std::vector<double> heap_;
+    double* data_ = stack_.data();
+};
 
 double lerp(double x, double x0, double z0, double x1, double z1) {
     const double dx = x1 - x0;
@@ -29,7 +52,7 @@ double obstacle_height(const Geometry& g, double x) {
 Clearance clear(const Vehicle& v, const Geometry& g, const State& s) {
     const double xh = s.x_hitch, zh = s.z_hitch;
     const std::size_t n1 = v.bottom1.size(), n2 = v.bottom2.size();
-    std::vector<double> xv1(n1), zv1(n1), xv2(n2), zv2(n2);
+    Points xv1(n1), zv1(n1), xv2(n2), zv2(n2);
     for (std::size_t i = 0; i < n1; ++i) {
         xv1[i] = xh + v.bottom1[i].r * std::cos(s.pitch[0] + v.bottom1[i].angle);
         zv1[i] = zh + v.bottom1[i].r * std::sin(s.pitch[0] + v.bottom1[i].angle);

@@ -141,19 +141,19 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
 
     std::array<double, 6> scale{};
     scale[0] = 1.0;
-    Eigen::VectorXd x0(neq);
+    SmallVector x0(neq);
     x0[0] = xn[0];
     for (int l = 1; l < neq; ++l) {
         if (xn[l] > -0.01 && xn[l] < 0.01) xn[l] = 0.01;
         scale[l] = std::pow(10.0, std::trunc(std::log10(std::fabs(xn[l]))));  // IFIX truncates toward 0
         x0[l] = xn[l] / scale[l];
     }
-    auto unscale = [&](const Eigen::VectorXd& x) {
+    auto unscale = [&](const SmallVector& x) {
         ForceUnknowns u{};
         for (int l = 0; l < neq; ++l) u[l] = x[l] * scale[l];
         return u;
     };
-    auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& fvec) {
+    auto residual = [&](const SmallVector& x, SmallVector& fvec) {
         const auto r = force_residuals(setup, unscale(x));
         for (int l = 0; l < neq; ++l) fvec[l] = r[l];
     };

@@ -27,7 +27,7 @@ struct Elevat {
     }
 
     // ELEVAT: residuals; with `state`, also every prime-mover position.
-    void operator()(const Eigen::VectorXd& xl, Eigen::VectorXd& elev, State* state) const {
+    void operator()(const SmallVector& xl, SmallVector& elev, State* state) const {
         State scratch;
         State& s = state ? *state : scratch;
         const double dx = xl[0] - x_prev, dz = xl[1] - z_prev;
@@ -88,7 +88,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     const double pitch_prev = s.pitch[0];
     el.nw = {BogieState::both, BogieState::both};  // "upon entry assumes both wheels for all bogies"
     el.support = {v.to_support[0], v.to_support[1]};
-    Eigen::VectorXd xl = Eigen::VectorXd::Zero(5);
+    SmallVector xl = SmallVector::Zero(5);
     el.neql = 3;
     if (v.bogie[0]) { el.neql = 4; xl[3] = s.beam[0]; }
     if (v.bogie[1]) { el.neql += 1; xl[el.neql - 1] = s.beam[1]; }
@@ -96,14 +96,14 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     for (;;) {
         if (++out.passes > options.max_state_passes) { out.passes_exhausted = true; break; }
         const int n = el.neql;
-        Eigen::VectorXd x0 = xl.head(n);
+        SmallVector x0 = xl.head(n);
         x0[0] = el.x_prev + g.step_in * std::cos(slope);  // OCR-FIX: "+" (motion is to +x)
         x0[1] = el.z_prev + g.step_in * std::sin(slope);
         x0[2] = pitch_prev;  // XL(4..) keep the last solved bogie angles
-        auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& f) { el(x, f, nullptr); };
+        auto residual = [&](const SmallVector& x, SmallVector& f) { el(x, f, nullptr); };
         const EqsolResult r = eqsol(residual, x0, settings);
         out.calls += r.calls;
-        Eigen::VectorXd elev(n);
+        SmallVector elev(n);
         el(r.x, elev, &s);  // re-evaluate at the returned point: sets all positions
         out.ssq = elev.squaredNorm();
         xl.head(n) = r.x;

@@ -1,5 +1,6 @@
 // EQSOL: Powell's 1970 hybrid method (Harwell NS01A) as used by FORCES and MOVEB, mapped onto
-// Eigen's HybridNonLinearSolver (MINPACK hybrj) as ALGORITHM.md Sec. 10.4 recommends:
+// Eigen's HybridNonLinearSolver (MINPACK hybrj) as ALGORITHM.md Sec. 10.4 recommends (restated
+// with stack storage in small_hybrid.hpp: same arithmetic, no heap allocation per solve):
 //   * stop as soon as sum f^2 <= ACC after ANY function call (NS01A's only success test), by a
 //     functor that records the point and asks the solver to stop;
 //   * forward-difference Jacobian with the absolute step DSTEP (NS01A), computed in df();
@@ -11,8 +12,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Core>
-#include <unsupported/Eigen/NonLinearOptimization>
+#include "models/obstacle/small_hybrid.hpp"
 
 namespace sweep::obstacle {
 
@@ -28,7 +28,7 @@ struct EqsolSettings {
 enum class EqsolStatus { converged, too_many_calls, no_progress, non_finite };
 
 struct EqsolResult {
-    Eigen::VectorXd x, f;
+    SmallVector x, f;
     double ssq = std::numeric_limits<double>::infinity();
     int calls = 0;
     EqsolStatus status = EqsolStatus::no_progress;
@@ -38,7 +38,7 @@ struct EqsolResult {
 inline constexpr int max_restarts = 3;
 
 template <class Residual>
-EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& settings) {
+EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& settings) {
     struct Functor {
         Residual& residual;
         const EqsolSettings& settings;
@@ -46,7 +46,7 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
         bool done = false;
         bool non_finite = false;
 
-        int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) {
+        int operator()(const SmallVector& x, SmallVector& f) {
             ++best.calls;
             residual(x, f);
             const double ssq = f.squaredNorm();
@@ -66,18 +66,18 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
             }
             return best.calls >= settings.maxfun ? -1 : 0;
         }
-        Eigen::VectorXd cached_x{};  // the Cauchy-step set-up's Jacobian, reused by the first iteration
-        Eigen::MatrixXd cached_jac{};
-        Eigen::VectorXd df_f0{};  // f at the point of the last Jacobian
-        int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) {
+        SmallVector cached_x{};  // the Cauchy-step set-up's Jacobian, reused by the first iteration
+        SmallMatrix cached_jac{};
+        SmallVector df_f0{};  // f at the point of the last Jacobian
+        int df(const SmallVector& x, SmallMatrix& jac) {
             if (cached_x.size() == x.size() && cached_x == x) {
                 jac = cached_jac;
                 cached_x.resize(0);
                 return 0;
             }
-            Eigen::VectorXd& f0 = df_f0;
+            SmallVector& f0 = df_f0;
             f0.resize(x.size());
-            Eigen::VectorXd f1(x.size()), xp = x;
+            SmallVector f1(x.size()), xp = x;
             if ((*this)(x, f0) < 0) return -1;
             for (Eigen::Index j = 0; j < x.size(); ++j) {
                 xp[j] = x[j] + settings.dstep;
@@ -90,7 +90,7 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
     } functor{residual, settings, {}};
 
     const Eigen::Index n = x0.size();
-    Eigen::VectorXd x = x0;
+    SmallVector x = x0;
     // hybrj gives up when its rank-1 updated Jacobian stops making progress; NS01A then recomputes
     // the Jacobian from scratch at the best point (its "nearby stationary point" branch): restart.
     for (int attempt = 0; attempt < max_restarts + 1 && !functor.done && functor.best.calls < settings.maxfun; ++attempt) {
@@ -98,16 +98,15 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
             if (functor.best.x.size() == 0) break;
             x = functor.best.x;
         }
-        Eigen::HybridNonLinearSolver<Functor> solver(functor);
-        solver.useExternalScaling = true;
+        SmallHybridSolver<Functor> solver(functor);
         solver.diag.setOnes(n);
         solver.parameters.maxfev = settings.maxfun - functor.best.calls;
         solver.parameters.xtol = 1e-14;
         double bound = settings.dmax;
         if (settings.cauchy_first_step && attempt == 0) {
-            Eigen::MatrixXd jac(n, n);
+            SmallMatrix jac(n, n);
             if (functor.df(x, jac) < 0) break;  // a probe met ACC (NS01A tests them too)
-            const Eigen::VectorXd g = jac.transpose() * functor.df_f0;
+            const SmallVector g = jac.transpose() * functor.df_f0;
             const double jg = (jac * g).squaredNorm();
             if (jg > 0.0) bound = std::min(bound, std::pow(g.norm(), 3) / jg);
             functor.cached_x = x;
@@ -122,7 +121,7 @@ EqsolResult eqsol(Residual&& residual, Eigen::VectorXd x0, const EqsolSettings& 
     EqsolResult out = std::move(functor.best);
     if (out.x.size() == 0) {  // nothing finite was ever seen
         out.x = x0;
-        out.f = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+        out.f = SmallVector::Constant(n, std::numeric_limits<double>::quiet_NaN());
         out.status = EqsolStatus::non_finite;
         return out;
     }

@@ -1,0 +1,330 @@
+// Eigen's HybridNonLinearSolver (MINPACK hybrj, unsupported/Eigen/src/NonLinearOptimization,
+// MPL-2.0, Thomas Capricelli) restated for the obstacle model's 3-6 unknowns with storage on the
+// stack: Eigen's version allocates ~25 heap blocks per solve (its vectors, the QR, the Givens
+// lists), which was a third of the M151 table's time.
+//
+// The arithmetic is Eigen's, statement for statement (dogleg, r1updt, r1mpyq included, with
+// r1updt's `v_givens` in its second loop kept as it is), so results are bit-identical. The
+// maximum size is 8, not 6, on purpose: Eigen picks its product kernel from the compile-time
+// maximum size (EIGEN_CACHEFRIENDLY_PRODUCT_THRESHOLD = 8); below 8 it would switch from gemv to
+// coefficient-wise products, which round differently.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+#include <Eigen/Householder>
+#include <Eigen/Jacobi>
+#include <Eigen/QR>
+#include <unsupported/Eigen/NonLinearOptimization>
+
+namespace sweep::obstacle {
+
+inline constexpr int small_max = 8;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_max, 1>;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, small_max, small_max>;
+static_assert(small_max >= EIGEN_CACHEFRIENDLY_PRODUCT_THRESHOLD, "keep Eigen's gemv kernels (see above)");
+
+namespace small_detail {
+
+using Rotations = std::array<Eigen::JacobiRotation<double>, small_max>;
+
+// Eigen's stableNorm() (StableNorm.h, 3.4) for at most small_max entries, without its block
+// machinery, which was the largest single cost: one block, max |v_i| as the scale, and the sum of
+// squares in the order of Eigen's SSE2 reduction (two lanes over pairs, the pairs of a second
+// accumulator folded in, then the odd tail). No FMA: the build targets baseline x86-64.
+template <class V>
+double stable_norm(const V& v) {
+    const Eigen::Index n = v.size();
+    if (n == 1) return std::abs(v.coeff(0));
+    double e[small_max];
+    double max_abs = 0.;
+    bool nan = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        e[i] = v.coeff(i);
+        const double a = std::abs(e[i]);
+        if (a != a) nan = true;
+        else if (a > max_abs) max_abs = a;
+    }
+    double scale = 0., inv_scale = 1., ssq = 0.;
+    if (n == 0) return 0.;
+    if (nan) max_abs = std::numeric_limits<double>::quiet_NaN();
+    if (max_abs > scale) {
+        const double tmp = 1. / max_abs;
+        if (tmp > Eigen::NumTraits<double>::highest()) {
+            inv_scale = Eigen::NumTraits<double>::highest();
+            scale = 1. / inv_scale;
+        } else if (max_abs > Eigen::NumTraits<double>::highest()) {
+            inv_scale = 1.;
+            scale = max_abs;
+        } else {
+            scale = max_abs;
+            inv_scale = tmp;
+        }
+    } else if (max_abs != max_abs) {
+        scale = max_abs;
+    }
+    if (scale > 0.) {
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double t = e[i] * inv_scale;
+            e[i] = t * t;
+        }
+        const Eigen::Index pairs = n / 2 * 2, quads = n / 4 * 4;
+        double sum;
+        if (pairs > 0) {
+            double l0 = e[0], l1 = e[1];
+            if (pairs > 2) {
+                double m0 = e[2], m1 = e[3];
+                for (Eigen::Index i = 4; i < quads; i += 4) {
+                    l0 += e[i]; l1 += e[i + 1];
+                    m0 += e[i + 2]; m1 += e[i + 3];
+                }
+                l0 += m0; l1 += m1;
+                if (pairs > quads) { l0 += e[quads]; l1 += e[quads + 1]; }
+            }
+            sum = l0 + l1;
+            for (Eigen::Index i = pairs; i < n; ++i) sum += e[i];
+        } else {
+            sum = e[0];
+        }
+        ssq += sum;
+    }
+    return scale * std::sqrt(ssq);
+}
+
+inline void dogleg(const SmallMatrix& qrfac, const SmallVector& diag, const SmallVector& qtb, double delta,
+                   SmallVector& x) {
+    using Index = Eigen::Index;
+    Index i, j;
+    double sum, temp, alpha, bnorm, gnorm, qnorm, sgnorm;
+    const double epsmch = Eigen::NumTraits<double>::epsilon();
+    const Index n = qrfac.cols();
+    SmallVector wa1(n), wa2(n);
+    for (j = n - 1; j >= 0; --j) {
+        temp = qrfac(j, j);
+        if (temp == 0.) {
+            temp = epsmch * qrfac.col(j).head(j + 1).maxCoeff();
+            if (temp == 0.) temp = epsmch;
+        }
+        if (j == n - 1)
+            x[j] = qtb[j] / temp;
+        else
+            x[j] = (qtb[j] - qrfac.row(j).tail(n - j - 1).dot(x.tail(n - j - 1))) / temp;
+    }
+    qnorm = stable_norm(diag.cwiseProduct(x));
+    if (qnorm <= delta) return;
+    wa1.fill(0.);
+    for (j = 0; j < n; ++j) {
+        wa1.tail(n - j) += qrfac.row(j).tail(n - j) * qtb[j];
+        wa1[j] /= diag[j];
+    }
+    gnorm = stable_norm(wa1);
+    sgnorm = 0.;
+    alpha = delta / qnorm;
+    if (gnorm == 0.) goto algo_end;
+    wa1.array() /= (diag * gnorm).array();
+    for (j = 0; j < n; ++j) {
+        sum = 0.;
+        for (i = j; i < n; ++i) sum += qrfac(j, i) * wa1[i];
+        wa2[j] = sum;
+    }
+    temp = stable_norm(wa2);
+    sgnorm = gnorm / temp / temp;
+    alpha = 0.;
+    if (sgnorm >= delta) goto algo_end;
+    bnorm = stable_norm(qtb);
+    temp = bnorm / gnorm * (bnorm / qnorm) * (sgnorm / delta);
+    temp = temp - delta / qnorm * Eigen::numext::abs2(sgnorm / delta) +
+           std::sqrt(Eigen::numext::abs2(temp - delta / qnorm) +
+                     (1. - Eigen::numext::abs2(delta / qnorm)) * (1. - Eigen::numext::abs2(sgnorm / delta)));
+    alpha = delta / qnorm * (1. - Eigen::numext::abs2(sgnorm / delta)) / temp;
+algo_end:
+    temp = (1. - alpha) * (std::min)(sgnorm, delta);
+    x = temp * wa1 + alpha * x;
+}
+
+inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Rotations& w_givens, SmallVector& v,
+                   SmallVector& w, bool* sing) {
+    using Index = Eigen::Index;
+    const Eigen::JacobiRotation<double> identity(1, 0);
+    const Index m = s.rows(), n = s.cols();
+    Index i, j = 1;
+    double temp;
+    Eigen::JacobiRotation<double> givens;
+    w[n - 1] = s(n - 1, n - 1);
+    for (j = n - 2; j >= 0; --j) {
+        w[j] = 0.;
+        if (v[j] != 0.) {
+            givens.makeGivens(-v[n - 1], v[j]);
+            v[n - 1] = givens.s() * v[j] + givens.c() * v[n - 1];
+            v_givens[j] = givens;
+            for (i = j; i < m; ++i) {
+                temp = givens.c() * s(j, i) - givens.s() * w[i];
+                w[i] = givens.s() * s(j, i) + givens.c() * w[i];
+                s(j, i) = temp;
+            }
+        } else
+            v_givens[j] = identity;
+    }
+    w += v[n - 1] * u;
+    *sing = false;
+    for (j = 0; j < n - 1; ++j) {
+        if (w[j] != 0.) {
+            givens.makeGivens(-s(j, j), w[j]);
+            for (i = j; i < m; ++i) {
+                temp = givens.c() * s(j, i) + givens.s() * w[i];
+                w[i] = -givens.s() * s(j, i) + givens.c() * w[i];
+                s(j, i) = temp;
+            }
+            w_givens[j] = givens;
+        } else
+            v_givens[j] = identity;  // sic (Eigen)
+        if (s(j, j) == 0.) *sing = true;
+    }
+    s(n - 1, n - 1) = w[n - 1];
+    if (s(j, j) == 0.) *sing = true;
+}
+
+inline void r1mpyq(Eigen::Index m, Eigen::Index n, double* a, const Rotations& v_givens, const Rotations& w_givens) {
+    for (Eigen::Index j = n - 2; j >= 0; --j)
+        for (Eigen::Index i = 0; i < m; ++i) {
+            const double temp = v_givens[j].c() * a[i + m * j] - v_givens[j].s() * a[i + m * (n - 1)];
+            a[i + m * (n - 1)] = v_givens[j].s() * a[i + m * j] + v_givens[j].c() * a[i + m * (n - 1)];
+            a[i + m * j] = temp;
+        }
+    for (Eigen::Index j = 0; j < n - 1; ++j)
+        for (Eigen::Index i = 0; i < m; ++i) {
+            const double temp = w_givens[j].c() * a[i + m * j] + w_givens[j].s() * a[i + m * (n - 1)];
+            a[i + m * (n - 1)] = -w_givens[j].s() * a[i + m * j] + w_givens[j].c() * a[i + m * (n - 1)];
+            a[i + m * j] = temp;
+        }
+}
+
+}  // namespace small_detail
+
+// hybrj with external scaling (the only mode EQSOL uses). Functor: int operator()(x, f) and
+// int df(x, jac), negative to stop.
+template <class Functor>
+class SmallHybridSolver {
+public:
+    using Status = Eigen::HybridNonLinearSolverSpace::Status;
+    struct Parameters {
+        double factor = 100.;
+        Eigen::Index maxfev = 1000;
+        double xtol = std::sqrt(Eigen::NumTraits<double>::epsilon());
+    };
+
+    explicit SmallHybridSolver(Functor& functor) : functor_(functor) {}
+
+    Parameters parameters;
+    SmallVector fvec, qtf, diag;
+    SmallMatrix fjac, R;
+    Eigen::Index nfev = 0, njev = 0, iter = 0;
+    double fnorm = 0.;
+
+    Status solveInit(SmallVector& x) {
+        n_ = x.size();
+        wa1_.resize(n_); wa2_.resize(n_); wa3_.resize(n_); wa4_.resize(n_);
+        fvec.resize(n_);
+        qtf.resize(n_);
+        fjac.resize(n_, n_);
+        nfev = 0;
+        njev = 0;
+        if (n_ <= 0 || parameters.xtol < 0. || parameters.maxfev <= 0 || parameters.factor <= 0.)
+            return Eigen::HybridNonLinearSolverSpace::ImproperInputParameters;
+        for (Eigen::Index j = 0; j < n_; ++j)
+            if (diag[j] <= 0.) return Eigen::HybridNonLinearSolverSpace::ImproperInputParameters;
+        nfev = 1;
+        if (functor_(x, fvec) < 0) return Eigen::HybridNonLinearSolverSpace::UserAsked;
+        fnorm = small_detail::stable_norm(fvec);
+        iter = 1;
+        ncsuc_ = ncfail_ = nslow1_ = nslow2_ = 0;
+        return Eigen::HybridNonLinearSolverSpace::Running;
+    }
+
+    Status solveOneStep(SmallVector& x) {
+        using namespace Eigen::HybridNonLinearSolverSpace;
+        small_detail::Rotations v_givens, w_givens;
+        bool jeval = true;
+        if (functor_.df(x, fjac) < 0) return UserAsked;
+        ++njev;
+        wa2_ = fjac.colwise().blueNorm();
+        if (iter == 1) {
+            xnorm_ = small_detail::stable_norm(diag.cwiseProduct(x));
+            delta_ = parameters.factor * xnorm_;
+            if (delta_ == 0.) delta_ = parameters.factor;
+        }
+        Eigen::HouseholderQR<SmallMatrix> qrfac(fjac);
+        R = qrfac.matrixQR();
+        fjac = qrfac.householderQ();
+        qtf = fjac.transpose() * fvec;
+        for (;;) {
+            small_detail::dogleg(R, diag, qtf, delta_, wa1_);
+            wa1_ = -wa1_;
+            wa2_ = x + wa1_;
+            const double pnorm = small_detail::stable_norm(diag.cwiseProduct(wa1_));
+            if (iter == 1) delta_ = (std::min)(delta_, pnorm);
+            if (functor_(wa2_, wa4_) < 0) return UserAsked;
+            ++nfev;
+            const double fnorm1 = small_detail::stable_norm(wa4_);
+            double actred = -1.;
+            if (fnorm1 < fnorm) actred = 1. - Eigen::numext::abs2(fnorm1 / fnorm);
+            wa3_ = R.template triangularView<Eigen::Upper>() * wa1_ + qtf;
+            const double temp = small_detail::stable_norm(wa3_);
+            double prered = 0.;
+            if (temp < fnorm) prered = 1. - Eigen::numext::abs2(temp / fnorm);
+            double ratio = 0.;
+            if (prered > 0.) ratio = actred / prered;
+            if (ratio < .1) {
+                ncsuc_ = 0;
+                ++ncfail_;
+                delta_ = .5 * delta_;
+            } else {
+                ncfail_ = 0;
+                ++ncsuc_;
+                if (ratio >= .5 || ncsuc_ > 1) delta_ = (std::max)(delta_, pnorm / .5);
+                if (std::abs(ratio - 1.) <= .1) delta_ = pnorm / .5;
+            }
+            if (ratio >= 1e-4) {
+                x = wa2_;
+                wa2_ = diag.cwiseProduct(x);
+                fvec = wa4_;
+                xnorm_ = small_detail::stable_norm(wa2_);
+                fnorm = fnorm1;
+                ++iter;
+            }
+            ++nslow1_;
+            if (actred >= .001) nslow1_ = 0;
+            if (jeval) ++nslow2_;
+            if (actred >= .1) nslow2_ = 0;
+            if (delta_ <= parameters.xtol * xnorm_ || fnorm == 0.) return RelativeErrorTooSmall;
+            if (nfev >= parameters.maxfev) return TooManyFunctionEvaluation;
+            if (.1 * (std::max)(.1 * delta_, pnorm) <= Eigen::NumTraits<double>::epsilon() * xnorm_) return TolTooSmall;
+            if (nslow2_ == 5) return NotMakingProgressJacobian;
+            if (nslow1_ == 10) return NotMakingProgressIterations;
+            if (ncfail_ == 2) break;
+            wa1_ = diag.cwiseProduct(diag.cwiseProduct(wa1_) / pnorm);
+            wa2_ = fjac.transpose() * wa4_;
+            if (ratio >= 1e-4) qtf = wa2_;
+            wa2_ = (wa2_ - wa3_) / pnorm;
+            bool sing = false;
+            small_detail::r1updt(R, wa1_, v_givens, w_givens, wa2_, wa3_, &sing);
+            small_detail::r1mpyq(n_, n_, fjac.data(), v_givens, w_givens);
+            small_detail::r1mpyq(1, n_, qtf.data(), v_givens, w_givens);
+            jeval = false;
+        }
+        return Running;
+    }
+
+private:
+    Functor& functor_;
+    Eigen::Index n_ = 0;
+    double delta_ = 0., xnorm_ = 0.;
+    Eigen::Index ncsuc_ = 0, ncfail_ = 0, nslow1_ = 0, nslow2_ = 0;
+    SmallVector wa1_, wa2_, wa3_, wa4_;
+};
+
+}  // namespace sweep::obstacle
