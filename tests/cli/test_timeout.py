@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """The per-run time budget: a deliberately slow run is stopped, recorded as failed with outcome
-"timeout", and the study finishes with every other run intact (issue 8, item 3)."""
+"timeout", and the study finishes with every other run intact (issue 8, item 3). The test model
+oscillator (sleep_s) and two real models (train, obstacle), which poll the deadline."""
 import math
 import os
+import re
 import shutil
 import time
 import unittest
@@ -135,6 +137,34 @@ class TrainTimeout(TempDirTest):
             self.assertTrue(math.isnan(force[i]))
         self.assertEqual(force[0], force[4])  # same input, same bits
         self.assertEqual(force[1], force[5])
+
+
+class ObstacleTimeout(TempDirTest):
+    """The obstacle model polls the deadline per position: a 2e6 in wide mound (about 200000
+    positions, 0.5 s) is stopped by a 0.1 s budget; the 29.88 in mounds (1 ms) finish."""
+
+    def test_wide_mound_times_out(self):
+        shutil.copy(os.path.join(SOURCE_DIR, "configs", "vehicles", "m151.json"), self.dir)
+        study = {"model": "obstacle",
+                 "base": {"vehicle": {"$ref": "m151.json"}, "obstacle": {"height_in": 15.75, "approach_angle_deg": 142, "width_in": 29.88}},
+                 "axes": [{"param": "obstacle.width_in", "values": [29.88, 2e6, 29.88]}]}
+        path = self.write_study("obstacle.json", study)
+        out = self.path("obstacle.h5")
+        r = run(["run", path, "-o", out, "-j", "2", "--quiet", "--time-budget", "0.1"], binary=SWEEP)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        status, failures, columns = read_runs(out)
+        self.assertEqual(status, [0, 1, 0])
+        self.assertEqual(list(failures), [1])
+        outcome, message = failures[1]
+        self.assertEqual(outcome, "timeout")
+        match = re.fullmatch(r"time budget exhausted at position (\d+) \(front wheel x = ([0-9.]+) in of ([0-9.]+) in\)", message)
+        self.assertIsNotNone(match, message)
+        self.assertGreater(int(match.group(1)), 0)
+        self.assertLess(float(match.group(2)), float(match.group(3)))
+        clrmin = columns["clrmin_in"]
+        self.assertTrue(math.isnan(clrmin[1]))
+        self.assertEqual(clrmin[0], clrmin[2])
+        self.assertTrue(math.isfinite(clrmin[0]) and clrmin[0] < 0.0, "the 15.75 in mound touches the M151's belly")
 
 
 if __name__ == "__main__":
