@@ -34,6 +34,7 @@ int replay(const std::string& target, Entry entry) {
         const fs::path input = item.path();
         if (input.extension() == ".expected") continue;
         SCOPED_TRACE(input.string());
+        ++count;
         fs::path expected_file = input;
         expected_file += ".expected";
         if (!fs::exists(expected_file)) {
@@ -41,7 +42,6 @@ int replay(const std::string& target, Entry entry) {
             continue;
         }
         EXPECT_EQ(entry(slurp(input)), trim_newline(slurp(expected_file)));
-        ++count;
     }
     return count;
 }
