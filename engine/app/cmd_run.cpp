@@ -207,7 +207,8 @@ void setup_run(CLI::App& app, Context& context) {
     cmd->add_flag("--fail-fast", args->fail_fast, "stop taking new runs after the first failure");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->add_flag("--no-journal", args->no_journal, "keep results in memory and write once at the end (not crash-safe)");
-    cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)");
+    cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)")
+        ->check(CLI::PositiveNumber);
     cmd->callback([args, &context] { run(*args, context); });
 }
 

@@ -94,7 +94,7 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
             patch.erase("$ref");
             json content = parse_text(read_text(target, file, pointer + "/$ref", ref->get<std::string>()), target);
             ctx.chain.push_back(identity);
-            ctx.origins.push_back({absolute, target});
+            ctx.origins.push_back({absolute, target, patch});
             inline_refs(content, target, "", absolute, ctx);
             ctx.chain.pop_back();
             deep_merge(content, patch);
@@ -272,11 +272,21 @@ Axis parse_axis(const InputView& view, std::size_t index) {
 }  // namespace
 
 std::pair<fs::path, std::string> Study::locate(const std::string& pointer) const {
+    // The innermost $ref holding the pointer, unless the value is one of the overrides written
+    // beside that $ref: then it belongs to the file citing it (an outer $ref, or the study).
     const RefOrigin* best = nullptr;
     for (const auto& origin : refs) {
         const bool under = pointer.rfind(origin.pointer, 0) == 0 &&
                            (pointer.size() == origin.pointer.size() || pointer[origin.pointer.size()] == '/');
-        if (under && (!best || origin.pointer.size() > best->pointer.size())) best = &origin;
+        if (!under || (best && origin.pointer.size() <= best->pointer.size())) continue;
+        const std::string rest = pointer.substr(origin.pointer.size());
+        bool overridden = false;
+        try {
+            overridden = !rest.empty() && origin.overrides.is_object() && origin.overrides.contains(json::json_pointer(rest));
+        } catch (const json::exception&) {
+            overridden = false;
+        }
+        if (!overridden) best = &origin;
     }
     if (!best) return {file, pointer};
     return {best->file, pointer.substr(best->pointer.size())};

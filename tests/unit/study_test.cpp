@@ -53,6 +53,10 @@ TEST(Study, RefsAreInlinedRelativeToTheCitingFile) {
     const auto [file, pointer] = s.locate("/base/vehicle/inner/k");
     EXPECT_EQ(file.filename(), "w.json");
     EXPECT_EQ(pointer, "/k");
+    // a value written beside the $ref belongs to the study, not to the referenced file
+    const auto [override_file, override_pointer] = s.locate("/base/vehicle/mass_kg");
+    EXPECT_EQ(override_file.filename(), "study.json");
+    EXPECT_EQ(override_pointer, "/base/vehicle/mass_kg");
     fs::remove_all(dir);
 }
 

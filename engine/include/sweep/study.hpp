@@ -16,6 +16,7 @@ namespace sweep {
 struct RefOrigin {
     std::string pointer;          // pointer in the inlined study where the referenced content sits
     std::filesystem::path file;   // the referenced file
+    json overrides;               // keys written beside the $ref: those belong to the citing file
 };
 
 struct Study {
