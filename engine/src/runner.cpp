@@ -104,6 +104,10 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
 
     // One task per thread pulling the next row from a shared counter: dynamic scheduling (unequal
     // runs keep every core busy to the end) and rows finish roughly in order (small reorder window).
+    // Each task body ends with a release on `bodies_done` and the launcher acquires it once
+    // parallel_for is over. oneTBB already orders the two, but inside libtbb, which ThreadSanitizer
+    // cannot see (not instrumented): this pair shows it that no worker touches this frame any more.
+    std::atomic<unsigned> bodies_done{0};
     std::thread launcher([&] {
         try {
             tbb::task_arena arena(static_cast<int>(summary.threads));
@@ -119,11 +123,13 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
                         context.deadline = budget_duration.count() > 0 ? clock::now() + budget_duration : clock::time_point::max();
                         queue.push(execute_run(model, plan, selection.run_id(row), context));
                     }
+                    bodies_done.fetch_add(1, std::memory_order_release);
                 });
             });
         } catch (...) {
             worker_error = std::current_exception();
         }
+        static_cast<void>(bodies_done.load(std::memory_order_acquire));
         RunRecord end;
         end.run_id = std::numeric_limits<std::uint64_t>::max();
         queue.push(std::move(end));
