@@ -1,6 +1,7 @@
 #include "h5.hpp"
 
 #include <algorithm>
+#include <mutex>
 #include <limits>
 #include <optional>
 
@@ -38,7 +39,14 @@ void check(herr_t status, const std::string& what) {
     if (status < 0) throw OutputError("HDF5: " + what + " failed");
 }
 
-void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_errors() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+        // HDF5 keeps freed blocks on free lists without bound; a long assembly must not grow on them.
+        H5set_free_list_limits(1 << 20, 1 << 18, 1 << 20, 1 << 18, 1 << 20, 1 << 18);
+    });
+}
 
 hid_t native(Type type) {
     switch (type) {
@@ -172,7 +180,7 @@ std::optional<double> read_attr_number(hid_t object, const std::string& name) {
 }
 
 Handle create_column(hid_t parent, const std::string& name, Type type, std::uint64_t length, std::uint64_t chunk,
-                     const std::string& file) {
+                     const std::string& file, bool compress) {
     const bool unlimited = length == std::numeric_limits<std::uint64_t>::max();
     hsize_t dims[1] = {unlimited ? 0 : length};
     hsize_t maxdims[1] = {unlimited ? H5S_UNLIMITED : length};
@@ -186,8 +194,10 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
         string_handle = string_type();
         type_id = string_handle.id();
     } else {
-        check(H5Pset_shuffle(dcpl.id()), file + ": shuffle filter");
-        check(H5Pset_deflate(dcpl.id(), 4), file + ": deflate filter");
+        if (compress) {
+            check(H5Pset_shuffle(dcpl.id()), file + ": shuffle filter");
+            check(H5Pset_deflate(dcpl.id(), 4), file + ": deflate filter");
+        }
         // Rows nobody wrote read back as NaN (outputs) or 2 = not run (status) via the caller's fill.
         if (type == Type::f64) {
             const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -195,7 +205,10 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
         }
     }
     check(H5Pset_fill_time(dcpl.id(), H5D_FILL_TIME_IFSET), file + ": fill time");
-    return Handle(H5Dcreate2(parent, name.c_str(), type_id, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose,
+    // Columns are written a whole chunk at a time: a chunk cache would only hold memory.
+    Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, "dataset access list");
+    check(H5Pset_chunk_cache(dapl.id(), 0, 0, 1.0), file + ": chunk cache");
+    return Handle(H5Dcreate2(parent, name.c_str(), type_id, space.id(), H5P_DEFAULT, dcpl.id(), dapl.id()), H5Dclose,
                   file + ": creating dataset " + name);
 }
 

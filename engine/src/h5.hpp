@@ -66,8 +66,9 @@ std::string read_attr_string(hid_t object, const std::string& name);  // "" when
 std::optional<double> read_attr_number(hid_t object, const std::string& name);
 
 // 1-D chunked, shuffled, deflated dataset of fixed length (or unlimited when length is SIZE_MAX).
+// Without `compress` (journal batches: written once, read once, deleted) there is no filter at all.
 Handle create_column(hid_t parent, const std::string& name, Type type, std::uint64_t length, std::uint64_t chunk,
-                     const std::string& file);
+                     const std::string& file, bool compress = true);
 void write_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, const void* data,
                 const std::string& what);
 void write_string_rows(hid_t dataset, std::uint64_t first, const std::vector<std::string>& values, const std::string& what);

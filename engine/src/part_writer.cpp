@@ -16,9 +16,9 @@ constexpr std::uint64_t chunk_rows = 4096;
 
 void write_column(hid_t runs, const columns::Spec& spec, const std::vector<RunRecord>& records,
                   const std::vector<std::uint64_t>& ids, const RunPlan& plan, const std::vector<double>* outputs,
-                  const std::string& file) {
+                  const std::string& file, bool compress) {
     const auto n = ids.size();
-    h5::Handle dataset = h5::create_column(runs, spec.name, spec.type, n, chunk_rows, file);
+    h5::Handle dataset = h5::create_column(runs, spec.name, spec.type, n, chunk_rows, file, compress);
     columns::write_attrs(dataset.id(), spec);
     const std::string what = file + ": /runs/" + spec.name;
     switch (spec.source) {
@@ -120,7 +120,7 @@ void write_part(const fs::path& path, const Study& study, const Model& model, co
         h5::Handle runs = layout::write_header(file, study, model, plan, selection, n, fill_selection, provenance);
         for (const auto& spec : specs) {
             const std::vector<double>* out = spec.source == columns::Source::output ? &values[slot.at({spec.output, spec.index})] : nullptr;
-            write_column(runs.id(), spec, records, ids, plan, out, file.path());
+            write_column(runs.id(), spec, records, ids, plan, out, file.path(), fill_selection);
         }
         layout::write_failures(file, std::move(failures));
         if (study.want_series && !model.series().empty()) {

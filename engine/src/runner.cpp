@@ -58,10 +58,11 @@ unsigned resolve_threads(unsigned requested) {
 RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, const RunContext& context) {
     RunRecord record;
     record.run_id = run_id;
-    const auto start = clock::now();
+    auto start = clock::now();
     try {
         record.point_hash = plan.point_hash(run_id);
         const json input = plan.input(run_id);
+        start = clock::now();  // wall_s is the model's own time: the engine's share is measurable apart
         record.result = model.run(input, context);
         if (!record.result.ok() && record.result.message.empty()) {
             record.result.message = "the model reported " + std::string(to_string(record.result.outcome)) + " without a reason";
