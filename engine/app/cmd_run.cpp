@@ -103,6 +103,10 @@ private:
 };
 
 void run(const RunArgs& args, Context& context) {
+    // From the start: a Ctrl-C during validation or journal set-up stops cleanly too (exit 3).
+    g_interrupted = false;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
     const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model, {.force = args.force});
@@ -152,9 +156,6 @@ void run(const RunArgs& args, Context& context) {
         }
     }
 
-    g_interrupted = false;
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
     const RunnerSummary summary = run_study(study, *model, plan, options);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

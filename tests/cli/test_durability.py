@@ -105,7 +105,10 @@ class KillAndResume(TempDirTest):
         study = self.write_study("s.json", grid)
         out = self.path("s.h5")
         process = subprocess.Popen([TESTBIN, "run", study, "-o", out, "-j", "1", "-q"], stderr=subprocess.DEVNULL)
-        time.sleep(0.2)
+        deadline = time.monotonic() + 30
+        while not glob.glob(out + ".partial/session-*.json") and time.monotonic() < deadline:
+            time.sleep(0.02)  # the journal exists: the study is under way (slow builds, e.g. TSan, take longer)
+        time.sleep(0.1)
         process.send_signal(signal.SIGINT)
         self.assertEqual(process.wait(), 3)
         grid["axes"][0]["values"][2] = 0.5
