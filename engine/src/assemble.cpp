@@ -102,8 +102,9 @@ using Buffer = std::variant<std::vector<double>, std::vector<std::int64_t>, std:
                             std::vector<std::string>>;
 
 // The value a row has when no part holds it: derived from the plan (ids, parameters), else empty.
+// `covered` rows are overwritten from the parts: the costly point hash is computed only for the others.
 Buffer defaults(const ColumnSchema& column, const std::map<std::string, columns::Spec>& derived, const RunPlan& plan,
-                const std::vector<std::uint64_t>& ids) {
+                const std::vector<std::uint64_t>& ids, const std::vector<bool>& covered) {
     const auto n = ids.size();
     auto spec_it = derived.find(column.name);
     const columns::Spec* spec = spec_it == derived.end() ? nullptr : &spec_it->second;
@@ -117,7 +118,11 @@ Buffer defaults(const ColumnSchema& column, const std::map<std::string, columns:
         return std::vector<std::int64_t>(n, 0);
     case h5::Type::u64: {
         std::vector<std::uint64_t> v(n, 0);
-        if (column.name == "point_hash") for (std::size_t i = 0; i < n; ++i) v[i] = plan.point_hash(ids[i]);
+        if (column.name == "point_hash") {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!covered[i]) v[i] = plan.point_hash(ids[i]);
+            }
+        }
         return v;
     }
     case h5::Type::i8: return std::vector<std::int8_t>(n, column.name == "status" ? std::int8_t{2} : std::int8_t{0});
@@ -230,11 +235,17 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
             auto target_row = [&](const Part& part, std::size_t i) { return selection.row(static_cast<std::uint64_t>(part.ids[i])) - first; };
             auto counts = [&](const Part& part, std::size_t i) { return part.status[i] != static_cast<std::int8_t>(RunStatus::not_run); };
 
+            std::vector<bool> covered(count, false);
+            for (const auto& s : slices) {
+                for (std::size_t i = s.lo; i < s.hi; ++i) {
+                    if (counts(*s.part, i)) covered[target_row(*s.part, i)] = true;
+                }
+            }
             for (const auto& entry : schema) {
                 // not a structured binding: clang 14 (the fuzz build) cannot capture those in lambdas
                 const auto& name = entry.first;
                 const auto& column = entry.second;
-                Buffer buffer = defaults(column, derived, plan, ids);
+                Buffer buffer = defaults(column, derived, plan, ids, covered);
                 for (const auto& s : slices) {
                     if (!s.part->columns.count(name)) continue;
                     const hid_t source = s.part->datasets.at(name).id();
