@@ -69,14 +69,14 @@ std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const s
     std::vector<double> out;
     out.reserve(run_ids.size());
     const auto& values = plan.axes()[spec.axis].params[spec.param].values;
-    for (auto id : run_ids) out.push_back(values[plan.indices(id)[spec.axis]].get<double>());
+    for (auto id : run_ids) out.push_back(values[plan.index(id, spec.axis)].get<double>());
     return out;
 }
 
 std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
     std::vector<std::int64_t> out;
     out.reserve(run_ids.size());
-    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(plan.indices(id)[spec.axis]));
+    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(plan.index(id, spec.axis)));
     return out;
 }
 
@@ -85,7 +85,7 @@ std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, co
     out.reserve(run_ids.size());
     const auto& axis = plan.axes()[spec.axis];
     for (auto id : run_ids) {
-        const auto k = plan.indices(id)[spec.axis];
+        const auto k = plan.index(id, spec.axis);
         if (spec.source == Source::case_label) {
             out.push_back(axis.case_labels[k]);
         } else {

@@ -120,12 +120,10 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
     }
 }
 
-double required_number(const InputView& view, std::string_view key) { return view.number(key); }
-
 std::vector<json> range_values(const InputView& range) {
     range.only({"start", "stop", "step"});
-    const double start = required_number(range, "start");
-    const double stop = required_number(range, "stop");
+    const double start = range.number("start");
+    const double stop = range.number("stop");
     const double step = range.number("step", Range{.min = std::nullopt, .max = std::nullopt});
     if (step == 0.0 || (stop - start) * step < 0.0) {
         range.fail("step", "step " + format_number(step) + " never reaches stop from start (expected a non-zero step with the sign of stop - start)");
@@ -142,8 +140,8 @@ std::vector<json> range_values(const InputView& range) {
 
 std::vector<json> linspace_values(const InputView& spec) {
     spec.only({"start", "stop", "num"});
-    const double start = required_number(spec, "start");
-    const double stop = required_number(spec, "stop");
+    const double start = spec.number("start");
+    const double stop = spec.number("stop");
     const auto num = spec.integer("num", Range{.min = 1, .max = static_cast<double>(max_axis_values)});
     std::vector<json> values;
     values.reserve(static_cast<std::size_t>(num));

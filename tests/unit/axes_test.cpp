@@ -40,6 +40,9 @@ TEST(RunPlan, FirstAxisIsSlowest) {
     EXPECT_EQ(plan.indices(1), (std::vector<std::size_t>{0, 0, 1}));
     EXPECT_EQ(plan.indices(2), (std::vector<std::size_t>{0, 1, 0}));
     EXPECT_EQ(plan.indices(11), (std::vector<std::size_t>{2, 1, 1}));
+    for (std::uint64_t id = 0; id < plan.run_count(); ++id) {
+        for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(plan.index(id, a), plan.indices(id)[a]) << id << " " << a;
+    }
     const json in = plan.input(7);  // a=2, b="y", zip index 1
     EXPECT_EQ(in["a"], 2);
     EXPECT_EQ(in["b"], "y");

@@ -46,6 +46,9 @@ public:
     const json& base() const noexcept { return base_; }
 
     std::vector<std::size_t> indices(std::uint64_t run_id) const;  // per axis, first axis slowest
+    std::size_t index(std::uint64_t run_id, std::size_t axis) const {  // one axis, no allocation
+        return static_cast<std::size_t>(run_id / strides_[axis] % axes_[axis].size());
+    }
     json input(std::uint64_t run_id) const;                           // the complete model input
     // The swept values of the run as a canonical object {"param": value, ..., "case": i}; its hash
     // identifies the run's point independently of the run_id.
