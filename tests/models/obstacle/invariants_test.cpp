@@ -40,6 +40,21 @@ TEST(Invariants, WSinThetaOnALongFlank) {
         }
 }
 
+// No configuration needs more than W sin A with zero rolling resistance, when every contact slope
+// is within +-A <= 45 deg (A = the face angle): with one traction coefficient, sum Fx = 0 and
+// sum Fz = W give FSUM / W = Sn S / (C^2 + Sn^2) (S, Sn, C = sums of FN, FN sin a, FN cos a),
+// whose maximum over wheels at angles in [-A, A] is sin A for A <= 45 deg. Every 16/26/38 deg row
+// of the M151 table (both tolerance modes; legacy residuals allow ~1 lb).
+TEST(Invariants, NoRowNeedsMoreThanWSinTheFaceAngle) {
+    for (double a : {142.0, 154.0, 164.0, 196.0, 206.0, 218.0})
+        for (double h : {3.15, 15.75, 33.46})
+            for (double w : {5.88, 29.88, 141.6})
+                for (bool tight : {false, true}) {
+                    const double bound = 2900.0 * std::sin(std::fabs(180.0 - a) * deg) + (tight ? 1e-3 : 1.0);
+                    EXPECT_LE(m151(h, a, w, tight).foomax_lb, bound) << h << " in, " << a << " deg, " << w << " in";
+                }
+}
+
 // Flat ground: FOOMAX = FOO = c W at every position, CLRMIN = the lowest bottom-profile point.
 TEST(Invariants, FlatGround) {
     const double c = 0.03;

@@ -1,5 +1,7 @@
 // Validation against NRMM Vol. II Appendix D: the 25 legible M151 rows, and the M60A1 proposal
 // over all 72 obstacles of the Appendix C terrain file (trends only). The model runs directly.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -98,13 +100,27 @@ TEST(AppendixD, M151LegibleRows) {
     EXPECT_GE(t.foomax, 9);
 }
 
+// Statics bound with zero rolling resistance. Every wheel contact lies on the hub profile, whose
+// slope is within +-A of the ground (A = the face angle |180 - OBAA|). With one traction
+// coefficient for all wheels, sum Fx = 0 and sum Fz = W give FSUM / W = Sn S / (C^2 + Sn^2)
+// (S, Sn, C: the sums of FN, FN sin a, FN cos a). For A <= 45 deg its maximum over any split of
+// the load between wheels at angles in [-A, A] is sin A (checked numerically; above 45 deg mixed
+// contacts can exceed sin A, so no bound is claimed there). FOOMAX <= W sin A + the legacy FORCES
+// residual (sum f^2 <= 1 lb^2, so ~1 lb).
+double statics_bound(double weight, double obaa_deg) {
+    const double a = std::fabs(180.0 - obaa_deg);
+    return a <= 45.0 ? weight * std::sin(a * 3.14159265358979323846 / 180.0) + 1.0 : INFINITY;
+}
+
 // All 72 obstacles of the M60A1 proposal complete without a flagged row, with the report's trends.
+// The vehicle data are a proposal (the data column of Appendix B was lost), so the published rows
+// are compared and printed, not asserted.
 TEST(AppendixD, M60A1AllObstaclesAndTrends) {
     const so::Vehicle v = so::preprocess(obstacle_test::vehicle_input("m60a1"));
     const double weight = 112000.0;
     const double heights[] = {3.15, 15.75, 33.46}, angles[] = {112, 142, 154, 164, 196, 206, 218, 248},
                  widths[] = {5.88, 29.88, 141.6};
-    double largest = 0.0;
+    double largest = 0.0, largest_height = 0.0, largest_angle = 0.0;
     for (double w : widths) {
         std::array<double, 8> low{};
         for (int ai = 0; ai < 8; ++ai)
@@ -112,8 +128,12 @@ TEST(AppendixD, M60A1AllObstaclesAndTrends) {
                 const so::CrossingResult r = so::cross(v, {}, {h, angles[ai], w}, 0.0, {});
                 EXPECT_EQ(r.flag, so::RowFlag::normal) << h << " " << angles[ai] << " " << w << ": " << r.message;
                 EXPECT_EQ(r.failure, so::CrossingResult::Failure::none);
-                EXPECT_LE(r.foomax_lb, weight);
-                largest = std::max(largest, r.foomax_lb / weight);
+                EXPECT_LE(r.foomax_lb, statics_bound(weight, angles[ai])) << h << " " << angles[ai] << " " << w;
+                if (r.foomax_lb > largest) {
+                    largest = r.foomax_lb;
+                    largest_height = h;
+                    largest_angle = angles[ai];
+                }
                 if (h == 3.15) low[ai] = r.foomax_lb;
                 // interference only in the deep (33.46 in) ditches
                 if (r.clrmin_in < 0.0) {
@@ -130,5 +150,42 @@ TEST(AppendixD, M60A1AllObstaclesAndTrends) {
         EXPECT_NEAR(low[0], low[1], 1e-9 * low[0]) << w;
         EXPECT_NEAR(low[1], low[2], 1e-9 * low[1]) << w;
     }
-    std::printf("M60A1: largest FOOMAX = %.2f W\n", largest);
+    // The largest force of the table is met on the tallest obstacle with a 68 deg face (112 deg mound
+    // or 248 deg ditch), as in Appendix D, whose legible rows there read 0.71 W (rows 27, 51, 72).
+    std::printf("M60A1: largest FOOMAX = %.3f W at %.2f in, %.0f deg\n", largest / weight, largest_height, largest_angle);
+    EXPECT_EQ(largest_height, 33.46);
+    EXPECT_TRUE(largest_angle == 112.0 || largest_angle == 248.0) << largest_angle;
+    EXPECT_GT(largest / weight, 0.6);
+
+    // The published legible rows, for the record (and the count, printed for the model README).
+    int rows = 0, clrmin = 0, foomax = 0;
+    std::printf("M60A1 proposal vs Appendix D legible rows\n row  height  angle  width | CLRMIN pub   port | FOOMAX pub    port\n");
+    for (const Row& r : appendix_d("m60a1_appendix_d.csv")) {
+        if (!r.legible) continue;
+        const so::CrossingResult c = so::cross(v, {}, {r.height, r.angle, r.width}, 0.0, {});
+        const bool ok_c = std::fabs(c.clrmin_in - r.clrmin) <= 0.5, ok_f = std::fabs(c.foomax_lb - r.foomax) <= 0.05 * r.foomax;
+        ++rows;
+        clrmin += ok_c;
+        foomax += ok_f;
+        std::printf(" %3d %7.2f %6.0f %6.2f | %6.2f %6.2f%s | %7.1f %7.1f%s\n", r.row, r.height, r.angle, r.width, r.clrmin,
+                    c.clrmin_in, ok_c ? " " : "*", r.foomax, c.foomax_lb, ok_f ? " " : "*");
+    }
+    std::printf("M60A1 proposal: %d of %d CLRMIN within 0.5 in, %d of %d FOOMAX within 5 %%\n", clrmin, rows, foomax, rows);
+    EXPECT_EQ(rows, 15);
+}
+
+// Every published M60A1 FOOMAX that can be read, against the same statics bound at the proposal's
+// weight (112 000 lb, from the three 33.46 in, 16 deg rows). Rows 18 and 42 (206 deg ditches) are
+// twice the bound: no plausible weight of the tank explains them, so they are OCR misreads or NS01A
+// stopping far from a solution in the listing. Rows 63 and 65 are 12 % and 7 % above it: the weight
+// is a proposal, so those two prove nothing. The port stays under the bound on every row (above).
+TEST(AppendixD, M60A1PublishedRowsAboveTheStaticsBound) {
+    std::vector<int> above;
+    for (const Row& r : appendix_d("m60a1_appendix_d.csv")) {
+        if (std::isnan(r.foomax) || r.foomax <= statics_bound(112000.0, r.angle)) continue;
+        above.push_back(r.row);
+        std::printf("row %d (%.2f in, %.0f deg, %.2f in): FOOMAX %.1f lb = %.2f x the bound\n", r.row, r.height, r.angle,
+                    r.width, r.foomax, r.foomax / statics_bound(112000.0, r.angle));
+    }
+    EXPECT_EQ(above, (std::vector<int>{18, 42, 63, 65}));
 }
