@@ -108,7 +108,9 @@ std::string InputView::pointer_to(std::string_view key) const {
 }
 
 bool InputView::has(std::string_view key) const {
-    return value_->is_object() && value_->contains(key) && !(*value_)[std::string(key)].is_null();
+    if (!value_->is_object()) return false;
+    const auto it = value_->find(key);
+    return it != value_->end() && !it->is_null();
 }
 
 void InputView::fail(std::string_view key, const std::string& message) const {
@@ -117,72 +119,83 @@ void InputView::fail(std::string_view key, const std::string& message) const {
 
 void InputView::fail(const std::string& message) const { throw InputError(pointer_, message); }
 
-const nlohmann::json& InputView::field(std::string_view key, std::string_view expected) const {
+// The field's value; the "expected ..." text is built only when the field is missing (models read
+// their whole input every run, so nothing here may format strings on the success path).
+template <class Expected>
+const nlohmann::json& InputView::field(std::string_view key, Expected&& expected) const {
     if (!value_->is_object()) {
         throw InputError(pointer_, "expected an object, got " + json_type_name(*value_));
     }
     auto it = value_->find(key);
     if (it == value_->end() || it->is_null()) {
-        fail(key, "missing required field (expected " + std::string(expected) + ")");
+        fail(key, "missing required field (expected " + std::string(expected()) + ")");
     }
     return *it;
 }
 
 namespace {
 
-double checked_number(const nlohmann::json& v, const std::string& pointer, const Range& range) {
+template <class Pointer>
+double checked_number(const nlohmann::json& v, Pointer&& pointer, const Range& range) {
     if (!v.is_number()) {
-        throw InputError(pointer, "expected " + expected("a number", range) + ", got " + json_type_name(v));
+        throw InputError(pointer(), "expected " + expected("a number", range) + ", got " + json_type_name(v));
     }
     const double x = v.get<double>();
     if (!range.contains(x)) {
-        throw InputError(pointer, "value " + format_number(x) + " out of range (expected " + expected("a number", range) + ")");
+        throw InputError(pointer(), "value " + format_number(x) + " out of range (expected " + expected("a number", range) + ")");
     }
     return x;
 }
 
-long long checked_integer(const nlohmann::json& v, const std::string& pointer, const Range& range) {
+template <class Pointer>
+long long checked_integer(const nlohmann::json& v, Pointer&& pointer, const Range& range) {
     const bool integral_float = v.is_number_float() && std::floor(v.get<double>()) == v.get<double>();
     if (!v.is_number_integer() && !v.is_number_unsigned() && !integral_float) {
-        throw InputError(pointer, "expected " + expected("an integer", range) + ", got " + json_type_name(v));
+        throw InputError(pointer(), "expected " + expected("an integer", range) + ", got " + json_type_name(v));
     }
     const double x = v.get<double>();
     if (!range.contains(x)) {
-        throw InputError(pointer, "value " + format_number(x) + " out of range (expected " + expected("an integer", range) + ")");
+        throw InputError(pointer(), "value " + format_number(x) + " out of range (expected " + expected("an integer", range) + ")");
     }
     return static_cast<long long>(x);
+}
+
+std::string choice_list(const std::vector<std::string>& choices) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + quote(c);
+    return list;
 }
 
 }  // namespace
 
 double InputView::number(std::string_view key, const Range& range) const {
-    return checked_number(field(key, expected("a number", range)), pointer_to(key), range);
+    const auto& v = field(key, [&] { return expected("a number", range); });
+    return checked_number(v, [&] { return pointer_to(key); }, range);
 }
 
 long long InputView::integer(std::string_view key, const Range& range) const {
-    return checked_integer(field(key, expected("an integer", range)), pointer_to(key), range);
+    const auto& v = field(key, [&] { return expected("an integer", range); });
+    return checked_integer(v, [&] { return pointer_to(key); }, range);
 }
 
 bool InputView::boolean(std::string_view key) const {
-    const auto& v = field(key, "a boolean");
+    const auto& v = field(key, [] { return "a boolean"; });
     if (!v.is_boolean()) fail(key, "expected a boolean, got " + json_type_name(v));
     return v.get<bool>();
 }
 
 std::string InputView::string(std::string_view key) const {
-    const auto& v = field(key, "a string");
+    const auto& v = field(key, [] { return "a string"; });
     if (!v.is_string()) fail(key, "expected a string, got " + json_type_name(v));
     return v.get<std::string>();
 }
 
 std::string InputView::choice(std::string_view key, const std::vector<std::string>& choices) const {
-    std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + quote(c);
-    const auto& v = field(key, "one of " + list);
-    if (!v.is_string()) fail(key, "expected one of " + list + ", got " + json_type_name(v));
-    const auto s = v.get<std::string>();
+    const auto& v = field(key, [&] { return "one of " + choice_list(choices); });
+    if (!v.is_string()) fail(key, "expected one of " + choice_list(choices) + ", got " + json_type_name(v));
+    const auto& s = v.get_ref<const std::string&>();
     if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
-        fail(key, "unknown value " + quote(s) + " (expected one of " + list + ")");
+        fail(key, "unknown value " + quote(s) + " (expected one of " + choice_list(choices) + ")");
     }
     return s;
 }
@@ -204,7 +217,7 @@ std::string InputView::string_or(std::string_view key, std::string fallback) con
 }
 
 InputView InputView::object(std::string_view key) const {
-    const auto& v = field(key, "an object");
+    const auto& v = field(key, [] { return "an object"; });
     if (!v.is_object()) fail(key, "expected an object, got " + json_type_name(v));
     return InputView(v, pointer_to(key));
 }
@@ -215,7 +228,7 @@ std::optional<InputView> InputView::optional_object(std::string_view key) const 
 }
 
 std::vector<InputView> InputView::array(std::string_view key, std::size_t min_size) const {
-    const auto& v = field(key, "an array");
+    const auto& v = field(key, [] { return "an array"; });
     if (!v.is_array()) fail(key, "expected an array, got " + json_type_name(v));
     if (v.size() < min_size) {
         fail(key, "expected an array of at least " + std::to_string(min_size) + " elements, got " +
@@ -234,7 +247,9 @@ std::vector<double> InputView::numbers(std::string_view key, const Range& range,
     return out;
 }
 
-double InputView::as_number(const Range& range) const { return checked_number(*value_, pointer_, range); }
+double InputView::as_number(const Range& range) const {
+    return checked_number(*value_, [&]() -> const std::string& { return pointer_; }, range);
+}
 
 void InputView::only(const std::vector<std::string_view>& known) const {
     if (!value_->is_object()) throw InputError(pointer_, "expected an object, got " + json_type_name(*value_));

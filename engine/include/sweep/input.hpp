@@ -66,14 +66,15 @@ public:
     [[noreturn]] void fail(const std::string& message) const;
 
 private:
-    const nlohmann::json& field(std::string_view key, std::string_view expected) const;
+    template <class Expected>
+    const nlohmann::json& field(std::string_view key, Expected&& expected) const;
 
     const nlohmann::json* value_;
     std::string pointer_;
 };
 
 std::string json_type_name(const nlohmann::json& value);
-std::string format_number(double value);  // shortest round-trip text: 2, 0.005, -1.5e-07
+std::string format_number(double value);  // 12 significant digits, %g style: 2, 0.005, -1.5e-07
 std::string escape_pointer_token(std::string_view token);
 // The closest candidate by edit distance, if it is close enough to be a plausible typo.
 std::optional<std::string> did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
