@@ -1,5 +1,7 @@
 // FORCES, CALFUN, NFORCE [L3151-3567] (ALGORITHM.md Sec. 8).
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "models/obstacle/forces.hpp"
 
@@ -9,6 +11,8 @@ namespace {
 struct SupportForce {
     double px = 0.0, pz = 0.0, pm = 0.0;  // force and moment transmitted at the support point
 };
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 }  // namespace
 
@@ -25,6 +29,8 @@ ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double
         }
         const double pitch = s.pitch[i == trailer_axle ? 1 : 0];
         f.beam_to_horizontal[i] = s.beam[i] + pitch;  // BETAP = BETA + THETA (U12: trailer uses THETA(2))
+        f.sin_beam[i] = std::sin(f.beam_to_horizontal[i]);
+        f.cos_beam[i] = std::cos(f.beam_to_horizontal[i]);
         f.x_arm[i] = s.x_support[i] - s.x_hitch;
         f.z_arm[i] = s.z_support[i] - s.z_hitch;
     }
@@ -39,25 +45,27 @@ std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& 
     const Vehicle& v = *f.vehicle;
     // CALFUN
     const double ctfr = xn[0];
-    PerWheel<double> fn{}, ctf{}, gamma{}, cosg{};
+    PerWheel<double> fn{}, ctf{};
     const double fhx = xn[4], fhz = xn[5];
     for (int i = 0; i < 3; ++i) {
         fn[i][0] = xn[1 + i];
         fn[i][1] = 1.0;  // irrelevant: overwritten or multiplied by CTF = 0
-        for (int j = 0; j < 2; ++j) {
-            // TEXT Sec. II.F.2.a; POWERR = BRAKER = 1 (U7)
+        for (int j = 0; j < 2; ++j)  // TEXT Sec. II.F.2.a; POWERR = BRAKER = 1 (U7)
             ctf[i][j] = ctfr >= 0.0 ? ctfr * (v.powered[i][j] ? 1.0 : 0.0) : ctfr * (v.braked[i][j] ? 1.0 : 0.0);
-            gamma[i][j] = std::atan(ctf[i][j] - f.rolling_resistance[i]);
-            cosg[i][j] = std::cos(gamma[i][j]);
-        }
     }
     // NFORCE
     std::array<SupportForce, 3> p{};
     for (int i = 0; i < v.support_count; ++i) {
         const double rr = v.radius_in[i];  // RR: rolling radius = EFFRAD
         const double crr = f.rolling_resistance[i];
-        const double sb = std::sin(f.beam_to_horizontal[i]), cb = std::cos(f.beam_to_horizontal[i]);
+        const double sb = f.sin_beam[i], cb = f.cos_beam[i];
         const BogieState nw = f.nw[i];
+        // GAMMA = atan(CTF - CRR) and its cosine, needed by the bogie branches only
+        std::array<double, 2> gamma{}, cosg{};
+        auto wheel_angles = [&](int j) {
+            gamma[j] = std::atan(ctf[i][j] - crr);
+            cosg[j] = std::cos(gamma[j]);
+        };
         if (!v.bogie[i] || nw == BogieState::spridler) {  // SINGLE (U10: also the spridler substitute)
             ctf[i][1] = 0.0;
             double ctr = ctf[i][0] - crr;
@@ -67,13 +75,20 @@ std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& 
             p[i].pz = fn[i][0] * (ca + ctr * sa);
             p[i].pm = fn[i][0] * rr * ctf[i][0];  // tractive force shifted to the wheel centre
         } else if (nw == BogieState::both) {  // BOGIE2: same beam-normal force on both wheels
+            wheel_angles(0);
+            if (same_bits(ctf[i][1], ctf[i][0])) {  // the same atan argument: the same bits
+                gamma[1] = gamma[0];
+                cosg[1] = cosg[0];
+            } else {
+                wheel_angles(1);
+            }
             std::array<double, 2> delta{};
-            for (int j = 0; j < 2; ++j) delta[j] = gamma[i][j] + f.beam_to_horizontal[i] - f.slope[i][j];
-            const double force1 = fn[i][0] / cosg[i][0];
+            for (int j = 0; j < 2; ++j) delta[j] = gamma[j] + f.beam_to_horizontal[i] - f.slope[i][j];
+            const double force1 = fn[i][0] / cosg[0];
             const double bn = force1 * std::cos(delta[0]);
             const double bt1 = force1 * std::sin(delta[0]);
             const double force2 = bn / std::cos(delta[1]);
-            fn[i][1] = force2 * cosg[i][1];
+            fn[i][1] = force2 * cosg[1];
             const double bt2 = force2 * std::sin(delta[1]);
             const double btt = bt1 + bt2;
             p[i].px = -2.0 * bn * sb + btt * cb;
@@ -88,8 +103,9 @@ std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& 
             fn[i][k] = 0.0;
             ctf[i][k] = 0.0;
             if (j == 0) bw = -bw;
-            const double delta = gamma[i][j] + f.beam_to_horizontal[i] - f.slope[i][j];
-            const double force = load <= 0.0 ? load : load / cosg[i][j];
+            wheel_angles(j);
+            const double delta = gamma[j] + f.beam_to_horizontal[i] - f.slope[i][j];
+            const double force = load <= 0.0 ? load : load / cosg[j];
             const double bn = force * std::cos(delta);
             const double bt = force * std::sin(delta);
             p[i].px = -bn * sb + bt * cb;

@@ -3,6 +3,7 @@
 
 #include "models/obstacle/atn2.hpp"
 #include "models/obstacle/moveb.hpp"
+#include "models/obstacle/sincos_memo.hpp"
 
 namespace sweep::obstacle {
 namespace {
@@ -19,6 +20,9 @@ struct Elevat {
     std::array<BogieState, 2> nw{};
     int neql = 3;
     bool euclidean_step = false;
+    // per support: direction CG -> support point and beam direction (memo across the probes)
+    mutable std::array<SinCosMemo, 2> support_direction{}, beam_direction{};
+    mutable State scratch{};  // positions of a trial point, thrown away
 
     bool free_bogie(int i) const { return v.bogie[i] && nw[i] == BogieState::both; }
     const HubProfile& single_hub(int i) const {  // U17: the substituted spridler rides profile K=1/2
@@ -28,7 +32,6 @@ struct Elevat {
 
     // ELEVAT: residuals; with `state`, also every prime-mover position.
     void operator()(const SmallVector& xl, SmallVector& elev, State* state) const {
-        State scratch;
         State& s = state ? *state : scratch;
         const double dx = xl[0] - x_prev, dz = xl[1] - z_prev;
         // D5/E10: the listing's forward root with ABS (legacy); the TEXT's |CG - CG_prev| = STEP (tight)
@@ -36,14 +39,16 @@ struct Elevat {
         const double thet = xl[2];
         int beam_slot = 3;
         for (int i = 0; i < 2; ++i) {
-            double xb = xl[0] + support[i].r * std::cos(support[i].angle + thet);
-            double zb = xl[1] + support[i].r * std::sin(support[i].angle + thet);
+            const auto to_support = support_direction[i](support[i].angle + thet);
+            double xb = xl[0] + support[i].r * to_support.cos;
+            double zb = xl[1] + support[i].r * to_support.sin;
             const double half = 0.5 * v.bogie_width_in[i];
             // support 1 fills ELEV(2) [and (3)], support 2 the last one or two equations
             const int first_eq = i == 0 ? 1 : (free_bogie(1) ? neql - 2 : neql - 1);
             if (free_bogie(i)) {
                 const double beta = xl[beam_slot++];
-                const double ux = std::cos(beta + thet), uz = std::sin(beta + thet);
+                const auto beam = beam_direction[i](beta + thet);
+                const double ux = beam.cos, uz = beam.sin;
                 s.x_wheel[i][0] = xb + half * ux; s.z_wheel[i][0] = zb + half * uz;
                 s.x_wheel[i][1] = xb - half * ux; s.z_wheel[i][1] = zb - half * uz;
                 for (int j = 0; j < 2; ++j) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "models/obstacle/recent_residuals.hpp"
 #include "models/obstacle/small_hybrid.hpp"
 
 namespace sweep::obstacle {
@@ -45,10 +46,16 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
         EqsolResult best;
         bool done = false;
         bool non_finite = false;
+        RecentResiduals recent{};
 
         int operator()(const SmallVector& x, SmallVector& f) {
-            ++best.calls;
-            residual(x, f);
+            ++best.calls;  // a recalled f counts as a call, as NS01A and hybrj count it
+            if (const SmallVector* known = recent.find(x)) {
+                f = *known;
+            } else {
+                residual(x, f);
+                recent.remember(x, f);
+            }
             const double ssq = f.squaredNorm();
             if (!std::isfinite(ssq)) {
                 non_finite = true;

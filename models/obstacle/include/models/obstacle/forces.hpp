@@ -27,6 +27,7 @@ struct ForceSetup {
     PerWheel<double> slope{};                    // ALPHA
     PerWheel<double> sin_slope{}, cos_slope{};   // SINA, COSA
     std::array<double, support_slots> beam_to_horizontal{};  // BETAP
+    std::array<double, support_slots> sin_beam{}, cos_beam{};  // SINB, COSB: of BETAP, fixed during the solve
     std::array<double, support_slots> x_arm{}, z_arm{};      // X(I), Z(I): support point - hitch
     std::array<double, 2> cg_x{}, cg_z{};                    // CGX(k), CGZ(k): CG - hitch
 };

@@ -250,8 +250,7 @@ public:
         small_detail::Rotations v_givens, w_givens;
         bool jeval = true;
         if (functor_.df(x, fjac) < 0) return UserAsked;
-        ++njev;
-        wa2_ = fjac.colwise().blueNorm();
+        ++njev;  // (hybrj's column norms of the Jacobian set diag only in its mode 1: not computed)
         if (iter == 1) {
             xnorm_ = small_detail::stable_norm(diag.cwiseProduct(x));
             delta_ = parameters.factor * xnorm_;
