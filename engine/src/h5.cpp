@@ -214,6 +214,15 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
 
 namespace {
 
+// Variable-length strings always go through HDF5's type conversion, which callocs a conversion
+// buffer of the transfer list's size per H5Dwrite/H5Dread (1 MiB by default): most of the cost of
+// writing a journal batch of a few hundred runs. 64 KiB converts 4096 strings per strip.
+Handle string_transfer() {
+    Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "string transfer properties");
+    check(H5Pset_buffer(dxpl.id(), 64 * 1024, nullptr, nullptr), "string transfer buffer");
+    return dxpl;
+}
+
 Handle select_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what) {
     Handle space(H5Dget_space(dataset), H5Sclose, what + ": dataspace");
     hsize_t start[1] = {first};
@@ -241,7 +250,8 @@ void write_string_rows(hid_t dataset, std::uint64_t first, const std::vector<std
     hsize_t n[1] = {values.size()};
     Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
     Handle type = string_type();
-    check(H5Dwrite(dataset, type.id(), memory_space.id(), file_space.id(), H5P_DEFAULT, pointers.data()), what + ": writing strings");
+    check(H5Dwrite(dataset, type.id(), memory_space.id(), file_space.id(), string_transfer().id(), pointers.data()),
+          what + ": writing strings");
 }
 
 void append(hid_t dataset, const std::vector<double>& values, std::uint64_t& length, const std::string& what) {
@@ -258,7 +268,7 @@ void write_string_dataset(hid_t parent, const std::string& name, const std::stri
     Handle dataset(H5Dcreate2(parent, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
                    file + ": creating dataset " + name);
     const char* text = value.c_str();
-    check(H5Dwrite(dataset.id(), type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), file + ": writing " + name);
+    check(H5Dwrite(dataset.id(), type.id(), H5S_ALL, H5S_ALL, string_transfer().id(), &text), file + ": writing " + name);
 }
 
 std::uint64_t length(hid_t dataset) {
@@ -288,7 +298,8 @@ std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, st
     Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
     Handle type = string_type();
     std::vector<char*> pointers(count, nullptr);
-    check(H5Dread(dataset, type.id(), memory_space.id(), file_space.id(), H5P_DEFAULT, pointers.data()), what + ": reading strings");
+    check(H5Dread(dataset, type.id(), memory_space.id(), file_space.id(), string_transfer().id(), pointers.data()),
+          what + ": reading strings");
     for (auto* p : pointers) out.emplace_back(p ? p : "");
     H5Dvlen_reclaim(type.id(), memory_space.id(), H5P_DEFAULT, pointers.data());
     return out;
