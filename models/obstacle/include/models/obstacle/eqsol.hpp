@@ -5,7 +5,7 @@
 //     functor that records the point and asks the solver to stop;
 //   * forward-difference Jacobian with the absolute step DSTEP (NS01A), computed in df();
 //   * at most MAXFUN calls, counting the difference probes (NS01A and hybrd both count them);
-//   * no variable scaling (diag = 1); the first step bound is DMAX (factor = DMAX / |x0|);
+//   * no variable scaling (hybrj's diag = 1); the first step bound is DMAX (factor = DMAX / |x0|);
 //   * on failure the best point seen is returned, with the status (NS01A returned no flag).
 #pragma once
 
@@ -106,14 +106,14 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
             x = functor.best.x;
         }
         SmallHybridSolver<Functor> solver(functor);
-        solver.diag.setOnes(n);
         solver.parameters.maxfev = settings.maxfun - functor.best.calls;
         solver.parameters.xtol = 1e-14;
         double bound = settings.dmax;
         if (settings.cauchy_first_step && attempt == 0) {
             SmallMatrix jac(n, n);
             if (functor.df(x, jac) < 0) break;  // a probe met ACC (NS01A tests them too)
-            const SmallVector g = jac.transpose() * functor.df_f0;
+            SmallVector g;
+            small_kernels::transpose_times(jac, functor.df_f0, g);  // J^T f
             const double jg = (jac * g).squaredNorm();
             if (jg > 0.0) bound = std::min(bound, std::pow(g.norm(), 3) / jg);
             functor.cached_x = x;

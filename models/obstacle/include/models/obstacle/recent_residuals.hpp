@@ -8,7 +8,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "models/obstacle/small_hybrid.hpp"
+#include "models/obstacle/small_types.hpp"
 
 namespace sweep::obstacle {
 

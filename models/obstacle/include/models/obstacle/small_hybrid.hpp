@@ -4,10 +4,10 @@
 // lists), which was a third of the M151 table's time.
 //
 // The arithmetic is Eigen's, statement for statement (dogleg, r1updt, r1mpyq included, with
-// r1updt's `v_givens` in its second loop kept as it is), so results are bit-identical. The
-// maximum size is 8, not 6, on purpose: Eigen picks its product kernel from the compile-time
-// maximum size (EIGEN_CACHEFRIENDLY_PRODUCT_THRESHOLD = 8); below 8 it would switch from gemv to
-// coefficient-wise products, which round differently.
+// r1updt's `v_givens` in its second loop kept as it is), so results are bit-identical. The dense
+// kernels (QR, Q, Q^T f, R x) are plain loops in Eigen's operation order (small_kernels.hpp).
+// EQSOL uses no variable scaling, so hybrj's diag is 1 and its products and quotients by diag
+// (exact) are left out.
 #pragma once
 
 #include <algorithm>
@@ -16,17 +16,13 @@
 #include <limits>
 
 #include <Eigen/Core>
-#include <Eigen/Householder>
 #include <Eigen/Jacobi>
-#include <Eigen/QR>
 #include <unsupported/Eigen/NonLinearOptimization>
 
-namespace sweep::obstacle {
+#include "models/obstacle/small_kernels.hpp"
+#include "models/obstacle/small_types.hpp"
 
-inline constexpr int small_max = 8;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_max, 1>;
-using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, small_max, small_max>;
-static_assert(small_max >= EIGEN_CACHEFRIENDLY_PRODUCT_THRESHOLD, "keep Eigen's gemv kernels (see above)");
+namespace sweep::obstacle {
 
 namespace small_detail {
 
@@ -36,15 +32,13 @@ using Rotations = std::array<Eigen::JacobiRotation<double>, small_max>;
 // machinery, which was the largest single cost: one block, max |v_i| as the scale, and the sum of
 // squares in the order of Eigen's SSE2 reduction (two lanes over pairs, the pairs of a second
 // accumulator folded in, then the odd tail). No FMA: the build targets baseline x86-64.
-template <class V>
-double stable_norm(const V& v) {
-    const Eigen::Index n = v.size();
-    if (n == 1) return std::abs(v.coeff(0));
+inline double stable_norm(const double* v, Eigen::Index n) {
+    if (n == 1) return std::abs(v[0]);
     double e[small_max];
     double max_abs = 0.;
     bool nan = false;
     for (Eigen::Index i = 0; i < n; ++i) {
-        e[i] = v.coeff(i);
+        e[i] = v[i];
         const double a = std::abs(e[i]);
         if (a != a) nan = true;
         else if (a > max_abs) max_abs = a;
@@ -94,44 +88,47 @@ double stable_norm(const V& v) {
     }
     return scale * std::sqrt(ssq);
 }
+inline double stable_norm(const SmallVector& v) { return stable_norm(v.data(), v.size()); }
 
-inline void dogleg(const SmallMatrix& qrfac, const SmallVector& diag, const SmallVector& qtb, double delta,
-                   SmallVector& x) {
+// hybrj's dogleg (diag = 1). Eigen's row(j).tail().dot() over a row of the column-major R has no
+// packet access: a plain sum from the first product.
+inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delta, SmallVector& x) {
     using Index = Eigen::Index;
     Index i, j;
     double sum, temp, alpha, bnorm, gnorm, qnorm, sgnorm;
     const double epsmch = Eigen::NumTraits<double>::epsilon();
     const Index n = qrfac.cols();
-    SmallVector wa1(n), wa2(n);
+    double wa1[small_max], wa2[small_max];
     for (j = n - 1; j >= 0; --j) {
         temp = qrfac(j, j);
         if (temp == 0.) {
             temp = epsmch * qrfac.col(j).head(j + 1).maxCoeff();
             if (temp == 0.) temp = epsmch;
         }
-        if (j == n - 1)
+        if (j == n - 1) {
             x[j] = qtb[j] / temp;
-        else
-            x[j] = (qtb[j] - qrfac.row(j).tail(n - j - 1).dot(x.tail(n - j - 1))) / temp;
+        } else {
+            double dot = qrfac(j, j + 1) * x[j + 1];
+            for (i = j + 2; i < n; ++i) dot += qrfac(j, i) * x[i];
+            x[j] = (qtb[j] - dot) / temp;
+        }
     }
-    qnorm = stable_norm(diag.cwiseProduct(x));
+    qnorm = stable_norm(x);
     if (qnorm <= delta) return;
-    wa1.fill(0.);
-    for (j = 0; j < n; ++j) {
-        wa1.tail(n - j) += qrfac.row(j).tail(n - j) * qtb[j];
-        wa1[j] /= diag[j];
-    }
-    gnorm = stable_norm(wa1);
+    for (i = 0; i < n; ++i) wa1[i] = 0.;
+    for (j = 0; j < n; ++j)
+        for (i = j; i < n; ++i) wa1[i] += qrfac(j, i) * qtb[j];
+    gnorm = stable_norm(wa1, n);
     sgnorm = 0.;
     alpha = delta / qnorm;
     if (gnorm == 0.) goto algo_end;
-    wa1.array() /= (diag * gnorm).array();
+    for (i = 0; i < n; ++i) wa1[i] /= gnorm;
     for (j = 0; j < n; ++j) {
         sum = 0.;
         for (i = j; i < n; ++i) sum += qrfac(j, i) * wa1[i];
         wa2[j] = sum;
     }
-    temp = stable_norm(wa2);
+    temp = stable_norm(wa2, n);
     sgnorm = gnorm / temp / temp;
     alpha = 0.;
     if (sgnorm >= delta) goto algo_end;
@@ -143,7 +140,7 @@ inline void dogleg(const SmallMatrix& qrfac, const SmallVector& diag, const Smal
     alpha = delta / qnorm * (1. - Eigen::numext::abs2(sgnorm / delta)) / temp;
 algo_end:
     temp = (1. - alpha) * (std::min)(sgnorm, delta);
-    x = temp * wa1 + alpha * x;
+    for (i = 0; i < n; ++i) x[i] = temp * wa1[i] + alpha * x[i];
 }
 
 inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Rotations& w_givens, SmallVector& v,
@@ -220,7 +217,7 @@ public:
     explicit SmallHybridSolver(Functor& functor) : functor_(functor) {}
 
     Parameters parameters;
-    SmallVector fvec, qtf, diag;
+    SmallVector fvec, qtf;
     SmallMatrix fjac, R;
     Eigen::Index nfev = 0, njev = 0, iter = 0;
     double fnorm = 0.;
@@ -235,8 +232,6 @@ public:
         njev = 0;
         if (n_ <= 0 || parameters.xtol < 0. || parameters.maxfev <= 0 || parameters.factor <= 0.)
             return Eigen::HybridNonLinearSolverSpace::ImproperInputParameters;
-        for (Eigen::Index j = 0; j < n_; ++j)
-            if (diag[j] <= 0.) return Eigen::HybridNonLinearSolverSpace::ImproperInputParameters;
         nfev = 1;
         if (functor_(x, fvec) < 0) return Eigen::HybridNonLinearSolverSpace::UserAsked;
         fnorm = small_detail::stable_norm(fvec);
@@ -252,26 +247,26 @@ public:
         if (functor_.df(x, fjac) < 0) return UserAsked;
         ++njev;  // (hybrj's column norms of the Jacobian set diag only in its mode 1: not computed)
         if (iter == 1) {
-            xnorm_ = small_detail::stable_norm(diag.cwiseProduct(x));
+            xnorm_ = small_detail::stable_norm(x);
             delta_ = parameters.factor * xnorm_;
             if (delta_ == 0.) delta_ = parameters.factor;
         }
-        Eigen::HouseholderQR<SmallMatrix> qrfac(fjac);
-        R = qrfac.matrixQR();
-        fjac = qrfac.householderQ();
-        qtf = fjac.transpose() * fvec;
+        R = fjac;  // QR of the Jacobian: R (and the reflectors), then fjac = Q and qtf = Q^T f
+        small_kernels::householder_qr(R, tau_);
+        small_kernels::householder_q(R, tau_, fjac);
+        small_kernels::transpose_times(fjac, fvec, qtf);
         for (;;) {
-            small_detail::dogleg(R, diag, qtf, delta_, wa1_);
+            small_detail::dogleg(R, qtf, delta_, wa1_);
             wa1_ = -wa1_;
             wa2_ = x + wa1_;
-            const double pnorm = small_detail::stable_norm(diag.cwiseProduct(wa1_));
+            const double pnorm = small_detail::stable_norm(wa1_);
             if (iter == 1) delta_ = (std::min)(delta_, pnorm);
             if (functor_(wa2_, wa4_) < 0) return UserAsked;
             ++nfev;
             const double fnorm1 = small_detail::stable_norm(wa4_);
             double actred = -1.;
             if (fnorm1 < fnorm) actred = 1. - Eigen::numext::abs2(fnorm1 / fnorm);
-            wa3_ = R.template triangularView<Eigen::Upper>() * wa1_ + qtf;
+            small_kernels::upper_times_plus(R, wa1_, qtf, wa3_);  // R p + Q^T f
             const double temp = small_detail::stable_norm(wa3_);
             double prered = 0.;
             if (temp < fnorm) prered = 1. - Eigen::numext::abs2(temp / fnorm);
@@ -289,7 +284,6 @@ public:
             }
             if (ratio >= 1e-4) {
                 x = wa2_;
-                wa2_ = diag.cwiseProduct(x);
                 fvec = wa4_;
                 xnorm_ = small_detail::stable_norm(wa2_);
                 fnorm = fnorm1;
@@ -305,8 +299,8 @@ public:
             if (nslow2_ == 5) return NotMakingProgressJacobian;
             if (nslow1_ == 10) return NotMakingProgressIterations;
             if (ncfail_ == 2) break;
-            wa1_ = diag.cwiseProduct(diag.cwiseProduct(wa1_) / pnorm);
-            wa2_ = fjac.transpose() * wa4_;
+            wa1_ /= pnorm;
+            small_kernels::transpose_times(fjac, wa4_, wa2_);
             if (ratio >= 1e-4) qtf = wa2_;
             wa2_ = (wa2_ - wa3_) / pnorm;
             bool sing = false;
@@ -323,7 +317,7 @@ private:
     Eigen::Index n_ = 0;
     double delta_ = 0., xnorm_ = 0.;
     Eigen::Index ncsuc_ = 0, ncfail_ = 0, nslow1_ = 0, nslow2_ = 0;
-    SmallVector wa1_, wa2_, wa3_, wa4_;
+    SmallVector wa1_, wa2_, wa3_, wa4_, tau_;
 };
 
 }  // namespace sweep::obstacle
