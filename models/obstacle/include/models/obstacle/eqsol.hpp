@@ -12,7 +12,6 @@
 #include <cmath>
 #include <limits>
 
-#include "models/obstacle/recent_residuals.hpp"
 #include "models/obstacle/small_hybrid.hpp"
 
 namespace sweep::obstacle {
@@ -46,16 +45,10 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
         EqsolResult best;
         bool done = false;
         bool non_finite = false;
-        RecentResiduals recent{};
 
         int operator()(const SmallVector& x, SmallVector& f) {
-            ++best.calls;  // a recalled f counts as a call, as NS01A and hybrj count it
-            if (const SmallVector* known = recent.find(x)) {
-                f = *known;
-            } else {
-                residual(x, f);
-                recent.remember(x, f);
-            }
+            ++best.calls;
+            residual(x, f);
             const double ssq = f.squaredNorm();
             if (!std::isfinite(ssq)) {
                 non_finite = true;
@@ -73,10 +66,20 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
             }
             return best.calls >= settings.maxfun ? -1 : 0;
         }
+        // A call at a point already evaluated in this solve, with the f it gave then (the residual
+        // is pure): hybrj's f(x) at the start of each Jacobian, the Cauchy set-up's x0 again when
+        // hybrj starts, a restart's best point. It counts as a call, as in NS01A; it can neither
+        // meet ACC nor improve the best point, as it did neither the first time.
+        int recall(const SmallVector& known, SmallVector& f) {
+            ++best.calls;
+            f = known;
+            return best.calls >= settings.maxfun ? -1 : 0;
+        }
         SmallVector cached_x{};  // the Cauchy-step set-up's Jacobian, reused by the first iteration
         SmallMatrix cached_jac{};
         SmallVector df_f0{};  // f at the point of the last Jacobian
-        int df(const SmallVector& x, SmallMatrix& jac) {
+        // `f_at_x`: f at x when known (the solver's current point), else nullptr
+        int df(const SmallVector& x, const SmallVector* f_at_x, SmallMatrix& jac) {
             if (cached_x.size() == x.size() && cached_x == x) {
                 jac = cached_jac;
                 cached_x.resize(0);
@@ -85,7 +88,7 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
             SmallVector& f0 = df_f0;
             f0.resize(x.size());
             SmallVector f1(x.size()), xp = x;
-            if ((*this)(x, f0) < 0) return -1;
+            if ((f_at_x ? recall(*f_at_x, f0) : (*this)(x, f0)) < 0) return -1;
             for (Eigen::Index j = 0; j < x.size(); ++j) {
                 xp[j] = x[j] + settings.dstep;
                 if ((*this)(xp, f1) < 0) return -1;
@@ -111,7 +114,7 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
         double bound = settings.dmax;
         if (settings.cauchy_first_step && attempt == 0) {
             SmallMatrix jac(n, n);
-            if (functor.df(x, jac) < 0) break;  // a probe met ACC (NS01A tests them too)
+            if (functor.df(x, nullptr, jac) < 0) break;  // a probe met ACC (NS01A tests them too)
             SmallVector g;
             small_kernels::transpose_times(jac, functor.df_f0, g);  // J^T f
             const double jg = (jac * g).squaredNorm();
@@ -121,7 +124,10 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
         }
         const double xnorm = x.norm();
         solver.parameters.factor = xnorm > 0.0 ? bound / xnorm : bound;
-        auto status = solver.solveInit(x);
+        const SmallVector* known_f = attempt > 0 ? &functor.best.f
+                                     : settings.cauchy_first_step ? &functor.df_f0
+                                                                  : nullptr;
+        auto status = solver.solveInit(x, known_f);
         while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
     }
 

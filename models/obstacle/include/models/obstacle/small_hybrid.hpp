@@ -202,8 +202,8 @@ inline void r1mpyq(Eigen::Index m, Eigen::Index n, double* a, const Rotations& v
 
 }  // namespace small_detail
 
-// hybrj with external scaling (the only mode EQSOL uses). Functor: int operator()(x, f) and
-// int df(x, jac), negative to stop.
+// hybrj with external scaling (the only mode EQSOL uses). Functor: int operator()(x, f),
+// int recall(f_known, f) (a call whose f is known) and int df(x, f_at_x, jac), negative to stop.
 template <class Functor>
 class SmallHybridSolver {
 public:
@@ -222,7 +222,8 @@ public:
     Eigen::Index nfev = 0, njev = 0, iter = 0;
     double fnorm = 0.;
 
-    Status solveInit(SmallVector& x) {
+    // `known_f`: f at x when it was computed before (see the functor's recall), else nullptr
+    Status solveInit(SmallVector& x, const SmallVector* known_f = nullptr) {
         n_ = x.size();
         wa1_.resize(n_); wa2_.resize(n_); wa3_.resize(n_); wa4_.resize(n_);
         fvec.resize(n_);
@@ -233,7 +234,8 @@ public:
         if (n_ <= 0 || parameters.xtol < 0. || parameters.maxfev <= 0 || parameters.factor <= 0.)
             return Eigen::HybridNonLinearSolverSpace::ImproperInputParameters;
         nfev = 1;
-        if (functor_(x, fvec) < 0) return Eigen::HybridNonLinearSolverSpace::UserAsked;
+        if ((known_f ? functor_.recall(*known_f, fvec) : functor_(x, fvec)) < 0)
+            return Eigen::HybridNonLinearSolverSpace::UserAsked;
         fnorm = small_detail::stable_norm(fvec);
         iter = 1;
         ncsuc_ = ncfail_ = nslow1_ = nslow2_ = 0;
@@ -244,7 +246,7 @@ public:
         using namespace Eigen::HybridNonLinearSolverSpace;
         small_detail::Rotations v_givens, w_givens;
         bool jeval = true;
-        if (functor_.df(x, fjac) < 0) return UserAsked;
+        if (functor_.df(x, &fvec, fjac) < 0) return UserAsked;  // fvec is f(x)
         ++njev;  // (hybrj's column norms of the Jacobian set diag only in its mode 1: not computed)
         if (iter == 1) {
             xnorm_ = small_detail::stable_norm(x);
