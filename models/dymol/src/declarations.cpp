@@ -2,88 +2,63 @@
 
 #include <string>
 
+#include "sweep/parameter_builder.hpp"
+
 namespace sweep::models::dymol {
 namespace {
 
-ParameterDecl num(std::string path, std::string unit, json def, std::optional<double> min, std::string doc,
-                  std::optional<double> max = std::nullopt) {
-    ParameterDecl d;
-    d.path = std::move(path);
-    d.type = ValueType::number;
-    d.unit = std::move(unit);
-    d.default_value = std::move(def);
-    d.minimum = min;
-    d.maximum = max;
-    d.description = std::move(doc);
-    return d;
-}
-
-ParameterDecl integer(std::string path, json def, std::optional<double> min, std::optional<double> max, std::string doc) {
-    ParameterDecl d = num(std::move(path), "1", std::move(def), min, std::move(doc), max);
-    d.type = ValueType::integer;
-    return d;
-}
-
-ParameterDecl other(std::string path, ValueType type, std::string doc, json def = nullptr,
-                    std::vector<std::string> choices = {}) {
-    ParameterDecl d;
-    d.path = std::move(path);
-    d.type = type;
-    d.unit = "";
-    d.default_value = std::move(def);
-    d.description = std::move(doc);
-    d.choices = std::move(choices);
-    return d;
-}
-
 std::vector<ParameterDecl> build_parameters() {
+    using namespace sweep::declare;
     std::vector<ParameterDecl> p;
-    const json required = nullptr;
-    p.push_back(other("title", ValueType::string, "problem title (ITITLE, card 27)", ""));
-    p.push_back(other("vehicle", ValueType::object, "two-axle vehicle (cards 8-20)"));
-    p.push_back(other("vehicle.name", ValueType::string, "vehicle classification (ICLASS, card 28)", ""));
-    p.push_back(num("vehicle.wheelbase_in", "in", required, 0.0, "distance the rear axle trails the front (|X1(2)|, card 8); > 0"));
-    p.push_back(num("vehicle.pitch_inertia_factor", "1", 1.0, 0.0, "multiplies the pitch inertia BIZ = BM0*X12^2/12 (XFAKE(9)); > 0"));
-    p.push_back(num("vehicle.roll_inertia_factor", "1", 1.0, 0.0, "multiplies the roll inertia BIX = BM0*(W1^2+W2^2)/24 (XFAKE(10)); > 0"));
+    p.push_back(string("title").by_default("").doc("problem title (ITITLE, card 27)"));
+    p.push_back(object("vehicle").doc("two-axle vehicle (cards 8-20)"));
+    p.push_back(string("vehicle.name").by_default("").doc("vehicle classification (ICLASS, card 28)"));
+    p.push_back(number("vehicle.wheelbase_in", "in").at_least(0).doc("distance the rear axle trails the front (|X1(2)|, card 8); > 0"));
+    p.push_back(number("vehicle.pitch_inertia_factor", "1").by_default(1.0).at_least(0)
+                    .doc("multiplies the pitch inertia BIZ = BM0*X12^2/12 (XFAKE(9)); > 0"));
+    p.push_back(number("vehicle.roll_inertia_factor", "1").by_default(1.0).at_least(0)
+                    .doc("multiplies the roll inertia BIX = BM0*(W1^2+W2^2)/24 (XFAKE(10)); > 0"));
     for (const std::string axle : {"front", "rear"}) {
         const std::string j = axle == "front" ? "1" : "2";
         const std::string a = "vehicle." + axle;
-        p.push_back(other(a, ValueType::object, axle + " axle (axle " + j + ")"));
-        p.push_back(num(a + ".track_width_in", "in", required, 0.0, "track width W(" + j + ") (card 9); > 0"));
-        p.push_back(num(a + ".assembly_weight_lb", "lb", required, 0.0,
-                        "weight of axle, differential, brakes and tires AXAWT(" + j + ") (card 10); > 0 and below the axle's static load"));
+        p.push_back(object(a).doc(axle + " axle (axle " + j + ")"));
+        p.push_back(number(a + ".track_width_in", "in").at_least(0).doc("track width W(" + j + ") (card 9); > 0"));
+        p.push_back(number(a + ".assembly_weight_lb", "lb").at_least(0)
+                        .doc("weight of axle, differential, brakes and tires AXAWT(" + j + ") (card 10); > 0 and below the axle's static load"));
         for (const std::string side : {"right", "left"}) {
             const std::string s = a + "." + side;
             const std::string f = side == "right" ? "R" : "L";
-            p.push_back(other(s, ValueType::object, axle + " " + side + " wheel"));
-            p.push_back(num(s + ".static_load_lb", "lb", required, 0.0, "static wheel load AXWT" + f + "(" + j + ") (cards 19-20); > 0"));
-            p.push_back(num(s + ".suspension_stiffness_lb_per_in", "lb/in", required, 0.0, "suspension spring rate SK" + f + "(" + j + ") (cards 11-12)"));
-            p.push_back(num(s + ".suspension_damping_lb_s_per_in", "lb*s/in", required, 0.0, "suspension damping CS" + f + "(" + j + ") (cards 13-14)"));
-            p.push_back(num(s + ".tire_stiffness_lb_per_in", "lb/in", required, 0.0, "tire spring rate TK" + f + "(" + j + ") (cards 15-16)"));
-            p.push_back(num(s + ".tire_damping_lb_s_per_in", "lb*s/in", required, 0.0, "tire damping CT" + f + "(" + j + ") (cards 17-18)"));
+            p.push_back(object(s).doc(axle + " " + side + " wheel"));
+            p.push_back(number(s + ".static_load_lb", "lb").at_least(0).doc("static wheel load AXWT" + f + "(" + j + ") (cards 19-20); > 0"));
+            p.push_back(number(s + ".suspension_stiffness_lb_per_in", "lb/in").at_least(0).doc("suspension spring rate SK" + f + "(" + j + ") (cards 11-12)"));
+            p.push_back(number(s + ".suspension_damping_lb_s_per_in", "lb*s/in").at_least(0).doc("suspension damping CS" + f + "(" + j + ") (cards 13-14)"));
+            p.push_back(number(s + ".tire_stiffness_lb_per_in", "lb/in").at_least(0).doc("tire spring rate TK" + f + "(" + j + ") (cards 15-16)"));
+            p.push_back(number(s + ".tire_damping_lb_s_per_in", "lb*s/in").at_least(0).doc("tire damping CT" + f + "(" + j + ") (cards 17-18)"));
         }
     }
-    p.push_back(other("pavement", ValueType::object, "pavement or soil under each wheel (cards 21-26)"));
+    p.push_back(object("pavement").doc("pavement or soil under each wheel (cards 21-26)"));
     for (const std::string axle : {"front", "rear"}) {
         const std::string j = axle == "front" ? "1" : "2";
-        p.push_back(other("pavement." + axle, ValueType::object, "pavement under the " + axle + " axle"));
+        p.push_back(object("pavement." + axle).doc("pavement under the " + axle + " axle"));
         for (const std::string side : {"right", "left"}) {
             const std::string s = "pavement." + axle + "." + side;
             const std::string f = side == "right" ? "R" : "L";
-            p.push_back(other(s, ValueType::object, "pavement under the " + axle + " " + side + " wheel"));
-            p.push_back(num(s + ".stiffness_lb_per_in", "lb/in", required, 0.0, "pavement or subgrade stiffness PK" + f + "(" + j + ")"));
-            p.push_back(num(s + ".damping_lb_s_per_in", "lb*s/in", required, 0.0, "pavement damping CP" + f + "(" + j + ")"));
-            p.push_back(num(s + ".vibrating_weight_lb", "lb", required, 0.0, "weight of soil vibrating with the wheel PVWT" + f + "(" + j + "); > 0"));
+            p.push_back(object(s).doc("pavement under the " + axle + " " + side + " wheel"));
+            p.push_back(number(s + ".stiffness_lb_per_in", "lb/in").at_least(0).doc("pavement or subgrade stiffness PK" + f + "(" + j + ")"));
+            p.push_back(number(s + ".damping_lb_s_per_in", "lb*s/in").at_least(0).doc("pavement damping CP" + f + "(" + j + ")"));
+            p.push_back(number(s + ".vibrating_weight_lb", "lb").at_least(0).doc("weight of soil vibrating with the wheel PVWT" + f + "(" + j + "); > 0"));
         }
     }
-    p.push_back(other("crossing", ValueType::object, "grade crossing profile (FUNCTION XBUMP, cards 2-3); absent: none"));
+    p.push_back(object("crossing").doc("grade crossing profile (FUNCTION XBUMP, cards 2-3); absent: none"));
     struct Len { const char* key; const char* name; const char* doc; };
     const Len lengths[] = {
         {"approach_length_in", "A1", "level pavement before the crossing"},
         {"departure_length_in", "A2", "level pavement after the crossing (sets the profile length)"},
         {"middle_length_in", "EE", "level middle portion between the rails"},
     };
-    for (const auto& l : lengths) p.push_back(num(std::string("crossing.") + l.key, "in", required, 0.0, std::string(l.doc) + " (" + l.name + "); >= 0"));
+    for (const auto& l : lengths) {
+        p.push_back(number(std::string("crossing.") + l.key, "in").at_least(0).doc(std::string(l.doc) + " (" + l.name + "); >= 0"));
+    }
     struct Pair { const char* key; const char* names; const char* doc; bool length; };
     const Pair pairs[] = {
         {"ramp_length_in", "B1", "horizontal length of the approach ramp", true},
@@ -98,39 +73,50 @@ std::vector<ParameterDecl> build_parameters() {
     };
     for (const auto& q : pairs) {
         const std::string exit_name = std::string(q.names).substr(0, std::string(q.names).size() - 1) + "2";
-        const std::optional<double> min = q.length ? std::optional<double>(0.0) : std::nullopt;
         const std::string range = q.length ? "; >= 0" : "";
-        p.push_back(num(std::string("crossing.") + q.key, "in", 0.0, min, std::string(q.doc) + ", approach side (" + q.names + ")" + range));
-        p.push_back(num(std::string("crossing.exit_") + q.key, "in", nullptr, min,
-                        std::string(q.doc) + ", exit side (" + exit_name + "); default: the approach-side value" + range));
+        auto approach = number(std::string("crossing.") + q.key, "in").by_default(0.0)
+                            .doc(std::string(q.doc) + ", approach side (" + q.names + ")" + range);
+        auto exit = number(std::string("crossing.exit_") + q.key, "in")
+                        .doc(std::string(q.doc) + ", exit side (" + exit_name + "); default: the approach-side value" + range);
+        if (q.length) {  // 0 is legitimate: no ramp, no gap (a step)
+            approach.at_least(0);
+            exit.at_least(0);
+        }
+        p.push_back(approach);
+        p.push_back(exit);
     }
-    p.push_back(other("bumps", ValueType::object, "full-sine bumps on both wheel paths (FUNCTION FBUMP, card 29); absent: none"));
-    p.push_back(num("bumps.start_in", "in", required, 0.0, "start of the first bump (STRBMP); > 0"));
-    p.push_back(num("bumps.height_in", "in", required, std::nullopt, "amplitude of the sine (BMPHT)"));
-    p.push_back(num("bumps.width_in", "in", required, 0.0, "length of one full sine (BMPWDT); > 0"));
-    p.push_back(num("bumps.spacing_in", "in", nullptr, 0.0, "start-to-start spacing (BMPSPA); default: width_in"));
-    p.push_back(integer("bumps.count", 4, 0.0, 100000.0, "number of bumps (NMBMPS; the listing forces 4)"));
-    p.push_back(other("profile", ValueType::object, "profile points and tire contact averaging (PRFAVG)"));
-    p.push_back(num("profile.spacing_in", "in", required, 0.0, "spacing of profile points (DSPACE); > 0; the time step is spacing/speed"));
-    p.push_back(num("profile.length_in", "in", nullptr, 0.0,
-                    "profile length (points = length/spacing); default: the measured file's length, else the listing's "
-                    "rule for a crossing (whole 750-point records covering A1..A2); required otherwise"));
-    p.push_back(num("profile.contact_length_in", "in", 8.0, 0.0, "tire contact length averaged over (NTA = INT(L/DSPACE+1), made odd)"));
-    p.push_back(other("profile.measured", ValueType::object, "measured profile from a file, added to the generated ones; absent: none"));
-    p.push_back(other("profile.measured.file", ValueType::string,
-                      "CSV (distance_in,right_in,left_in) or HDF5 (/right_in, /left_in, attribute spacing_in); relative "
-                      "paths are taken from profile.measured.base_dir, else from the working directory"));
-    p.push_back(other("profile.measured.format", ValueType::string, "file format", "auto", {"auto", "csv", "hdf5"}));
-    p.push_back(num("profile.measured.scale", "1", 1.0, std::nullopt, "multiplies the measured heights (XFAKE(8))"));
-    p.push_back(other("profile.measured.base_dir", ValueType::string, "directory a relative file name is taken from", nullptr));
-    p.push_back(num("speed_mph", "mph", required, 0.0, "vehicle speed (SPEED, card 29); > 0 (the listing advises 6-65 mph)"));
-    p.push_back(num("time_limit_s", "s", 10.0, 0.0, "time limit of the run (TLIM, card 7); > 0"));
-    p.push_back(integer("output_every_steps", 2, 1.0, std::nullopt, "output (and Maysmeter sample) every N steps (IFREQ, set to 2 by DRIVER)"));
-    p.push_back(other("solver", ValueType::object, "Newmark iteration controls"));
-    p.push_back(num("solver.tolerance", "in/s^2", 0.01, 0.0, "closure tolerance on every acceleration, absolute (CLOTOL, card 7); > 0"));
-    p.push_back(integer("solver.max_passes", 31, 1.0, 10000.0, "passes per step before a step is cut off (the listing: 31)"));
-    p.push_back(integer("solver.max_unconverged_steps", 1, 0.0, std::nullopt,
-                        "steps allowed to hit the pass cap unconverged; one more fails the run (not_converged)"));
+    p.push_back(object("bumps").doc("full-sine bumps on both wheel paths (FUNCTION FBUMP, card 29); absent: none"));
+    p.push_back(number("bumps.start_in", "in").at_least(0).doc("start of the first bump (STRBMP); > 0"));
+    p.push_back(number("bumps.height_in", "in").doc("amplitude of the sine (BMPHT)"));
+    p.push_back(number("bumps.width_in", "in").at_least(0).doc("length of one full sine (BMPWDT); > 0"));
+    p.push_back(number("bumps.spacing_in", "in").at_least(0).doc("start-to-start spacing (BMPSPA); default: width_in"));
+    p.push_back(integer("bumps.count").by_default(4).between(0, 100000).doc("number of bumps (NMBMPS; the listing forces 4)"));
+    p.push_back(object("profile").doc("profile points and tire contact averaging (PRFAVG)"));
+    p.push_back(number("profile.spacing_in", "in").at_least(0)
+                    .doc("spacing of profile points (DSPACE); > 0; the time step is spacing/speed"));
+    p.push_back(number("profile.length_in", "in").at_least(0)
+                    .doc("profile length (points = length/spacing); default: the measured file's length, else the listing's "
+                         "rule for a crossing (whole 750-point records covering A1..A2); required otherwise"));
+    p.push_back(number("profile.contact_length_in", "in").by_default(8.0).at_least(0)
+                    .doc("tire contact length averaged over (NTA = INT(L/DSPACE+1), made odd)"));
+    p.push_back(object("profile.measured").doc("measured profile from a file, added to the generated ones; absent: none"));
+    p.push_back(string("profile.measured.file")
+                    .doc("CSV (distance_in,right_in,left_in) or HDF5 (/right_in, /left_in, attribute spacing_in); relative "
+                         "paths are taken from profile.measured.base_dir, else from the working directory"));
+    p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
+    p.push_back(number("profile.measured.scale", "1").by_default(1.0).doc("multiplies the measured heights (XFAKE(8))"));
+    p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from"));
+    p.push_back(number("speed_mph", "mph").at_least(0).doc("vehicle speed (SPEED, card 29); > 0 (the listing advises 6-65 mph)"));
+    p.push_back(number("time_limit_s", "s").by_default(10.0).at_least(0).doc("time limit of the run (TLIM, card 7); > 0"));
+    p.push_back(integer("output_every_steps").by_default(2).at_least(1)
+                    .doc("output (and Maysmeter sample) every N steps (IFREQ, set to 2 by DRIVER)"));
+    p.push_back(object("solver").doc("Newmark iteration controls"));
+    p.push_back(number("solver.tolerance", "in/s^2").by_default(0.01).at_least(0)
+                    .doc("closure tolerance on every acceleration, absolute (CLOTOL, card 7); > 0"));
+    p.push_back(integer("solver.max_passes").by_default(31).between(1, 10000)
+                    .doc("passes per step before a step is cut off (the listing: 31)"));
+    p.push_back(integer("solver.max_unconverged_steps").by_default(1).at_least(0)
+                    .doc("steps allowed to hit the pass cap unconverged; one more fails the run (not_converged)"));
     return p;
 }
 

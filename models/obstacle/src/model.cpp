@@ -6,6 +6,7 @@
 #include "models/obstacle/importer.hpp"
 #include "models/obstacle/params.hpp"
 #include "models/obstacle/plugin.hpp"
+#include "sweep/parameter_builder.hpp"
 #include "sweep/units.hpp"
 
 #if SWEEP_HAVE_OBSTACLE_TABLE
@@ -24,109 +25,89 @@ enum Ser : std::uint32_t {
     ser_x_cg, ser_z_cg, ser_pitch, ser_clearance, ser_fsum, ser_ctf, ser_fn_front, ser_fn_rear, ser_fn_trailer,
 };
 
-ParameterDecl num(std::string path, std::string unit, json def, std::optional<double> lo, std::optional<double> hi,
-                  std::string doc) {
-    ParameterDecl p;
-    p.path = std::move(path);
-    p.type = ValueType::number;
-    p.unit = std::move(unit);
-    p.default_value = std::move(def);
-    p.minimum = lo;
-    p.maximum = hi;
-    p.description = std::move(doc);
-    return p;
-}
-ParameterDecl typed(std::string path, ValueType type, json def, std::string doc, std::vector<std::string> choices = {}) {
-    ParameterDecl p;
-    p.path = std::move(path);
-    p.type = type;
-    p.default_value = std::move(def);
-    p.description = std::move(doc);
-    p.choices = std::move(choices);
-    return p;
-}
-
 std::vector<ParameterDecl> support_decls(const std::string& base) {
+    using namespace sweep::declare;
     return {
-        typed(base + ".name", ValueType::string, "", "label of the support"),
-        num(base + ".x_in", "in", nullptr, std::nullopt, std::nullopt, "ELL: support point forward of the hitch"),
-        num(base + ".radius_in", "in", nullptr, 0.0, std::nullopt, "EFFRAD: loaded wheel radius (> 0; tracked: incl. track)"),
-        num(base + ".load_lb", "lb", nullptr, 0.0, std::nullopt, "EQUILF: empty static load on the support (both wheels of a bogie)"),
-        typed(base + ".powered", ValueType::any, false, "IP: powered wheel(s): a boolean, or [front, rear] for a bogie"),
-        typed(base + ".braked", ValueType::any, false, "IB: braked wheel(s): a boolean, or [front, rear] for a bogie"),
-        typed(base + ".bogie", ValueType::object, nullptr, "present for a bogie (SFLAG = 1): two wheels on a pivoting beam"),
-        num(base + ".bogie.width_in", "in", nullptr, 0.0, std::nullopt, "BWIDTH: bogie wheel spacing"),
-        num(base + ".bogie.limit_up_deg", "deg", nullptr, -90.0, 90.0, "BALMU: CCW (front wheel up) beam limit, relative to the frame"),
-        num(base + ".bogie.limit_down_deg", "deg", nullptr, -90.0, 90.0, "BALMD: CW beam limit (below limit_up_deg)"),
+        string(base + ".name").by_default("").doc("label of the support"),
+        number(base + ".x_in", "in").doc("ELL: support point forward of the hitch"),
+        number(base + ".radius_in", "in").at_least(0).doc("EFFRAD: loaded wheel radius (> 0; tracked: incl. track)"),
+        number(base + ".load_lb", "lb").at_least(0).doc("EQUILF: empty static load on the support (both wheels of a bogie)"),
+        any(base + ".powered").by_default(false).doc("IP: powered wheel(s): a boolean, or [front, rear] for a bogie"),
+        any(base + ".braked").by_default(false).doc("IB: braked wheel(s): a boolean, or [front, rear] for a bogie"),
+        object(base + ".bogie").doc("present for a bogie (SFLAG = 1): two wheels on a pivoting beam"),
+        number(base + ".bogie.width_in", "in").at_least(0).doc("BWIDTH: bogie wheel spacing"),
+        number(base + ".bogie.limit_up_deg", "deg").between(-90, 90).doc("BALMU: CCW (front wheel up) beam limit, relative to the frame"),
+        number(base + ".bogie.limit_down_deg", "deg").between(-90, 90).doc("BALMD: CW beam limit (below limit_up_deg)"),
     };
 }
 
 std::vector<ParameterDecl> payload_decls(const std::string& base) {
+    using namespace sweep::declare;
     return {
-        typed(base, ValueType::object, nullptr, "payload (DELTW, DEE, ZEE)"),
-        num(base + ".weight_lb", "lb", 0.0, 0.0, std::nullopt, "DELTW: payload weight"),
-        num(base + ".x_in", "in", 0.0, std::nullopt, std::nullopt, "DEE: payload CG forward of the hitch"),
-        num(base + ".z_in", "in", 0.0, 0.0, std::nullopt, "ZEE: payload CG above ground"),
+        object(base).doc("payload (DELTW, DEE, ZEE)"),
+        number(base + ".weight_lb", "lb").by_default(0.0).at_least(0).doc("DELTW: payload weight"),
+        number(base + ".x_in", "in").by_default(0.0).doc("DEE: payload CG forward of the hitch"),
+        number(base + ".z_in", "in").by_default(0.0).at_least(0).doc("ZEE: payload CG above ground"),
     };
 }
 
 std::vector<ParameterDecl> make_parameters() {
+    using namespace sweep::declare;
     std::vector<ParameterDecl> p = {
-        typed("vehicle", ValueType::object, nullptr, "the vehicle (configs/vehicles/*.json)"),
-        typed("vehicle.title", ValueType::string, "", "vehicle identification"),
-        typed("vehicle.label", ValueType::string, "", "provenance label (e.g. RECONSTRUCTED)"),
-        typed("vehicle.source", ValueType::string, "", "where the data comes from"),
-        typed("vehicle.notes", ValueType::any, nullptr, "free-form notes (ignored)"),
-        typed("vehicle.units", ValueType::object, nullptr, "unit system: {length: in, force: lb, angle: deg}"),
-        typed("vehicle.units.length", ValueType::string, "in", "length unit", {"in"}),
-        typed("vehicle.units.force", ValueType::string, "lb", "force unit", {"lb"}),
-        typed("vehicle.units.angle", ValueType::string, "deg", "angle unit", {"deg"}),
-        typed("vehicle.type", ValueType::string, nullptr, "NVEH: wheeled or tracked", {"wheeled", "tracked"}),
-        typed("vehicle.track", ValueType::string, nullptr, "NFL (tracked only): girderized (rigid) or flexible", {"girderized", "flexible"}),
-        [] { auto d = typed("vehicle.unit_count", ValueType::integer, 1, "NUNITS: 1, or 2 with a trailer"); d.minimum = 1; d.maximum = 2; return d; }(),
-        num("vehicle.hitch_height_in", "in", nullptr, 0.0, std::nullopt, "REFHT1: hitch height above ground, empty, at rest"),
-        num("vehicle.cg_height_in", "in", nullptr, 0.0, std::nullopt, "CGZ1: empty prime-mover CG above ground"),
-        typed("vehicle.supports", ValueType::array, nullptr, "the 2 prime-mover supports, front first"),
-        typed("vehicle.bottom_profile", ValueType::array, nullptr, "XCLC1/YCLC1: bottom-profile points front to rear, at or ahead of the hitch"),
-        num("vehicle.bottom_profile[].x_in", "in", nullptr, 0.0, std::nullopt, "point forward of the hitch"),
-        num("vehicle.bottom_profile[].z_in", "in", nullptr, std::nullopt, std::nullopt, "point height above ground"),
-        typed("vehicle.spridlers", ValueType::array, nullptr, "tracked only: front and rear sprocket/idler (supports 4, 5)"),
-        typed("vehicle.spridlers[].name", ValueType::string, "", "label"),
-        num("vehicle.spridlers[].x_in", "in", nullptr, std::nullopt, std::nullopt, "ELL(4|5): centre forward of the hitch"),
-        num("vehicle.spridlers[].z_in", "in", nullptr, 0.0, std::nullopt, "ZS(4|5): centre height above ground"),
-        num("vehicle.spridlers[].radius_in", "in", nullptr, 0.0, std::nullopt, "EFFRAD(4|5): radius (> 0)"),
-        typed("vehicle.spridlers[].powered", ValueType::boolean, false, "IP(4|5,1): read, not used by OBS78B"),
-        typed("vehicle.spridlers[].braked", ValueType::boolean, false, "IB(4|5,1): read, not used by OBS78B"),
-        typed("vehicle.trailer", ValueType::object, nullptr, "unit_count = 2 only: the trailer (unit 2)"),
-        num("vehicle.trailer.tongue_weight_lb", "lb", nullptr, 0.0, std::nullopt, "HTCHF2: vertical hitch force at rest"),
-        num("vehicle.trailer.cg_height_in", "in", nullptr, 0.0, std::nullopt, "CGZ2: empty trailer CG above ground"),
-        typed("vehicle.trailer.support", ValueType::object, nullptr, "support 3 (x_in < 0: behind the hitch)"),
-        typed("vehicle.trailer.bottom_profile", ValueType::array, nullptr, "XCLC2/YCLC2: trailer bottom profile front to rear, behind the hitch"),
-        num("vehicle.trailer.bottom_profile[].x_in", "in", nullptr, std::nullopt, 0.0, "point forward of the hitch (<= 0)"),
-        num("vehicle.trailer.bottom_profile[].z_in", "in", nullptr, std::nullopt, std::nullopt, "point height above ground"),
-        typed("terrain", ValueType::object, nullptr, "terrain-vehicle data (the control file)"),
-        typed("terrain.description", ValueType::string, "", "free text"),
-        typed("terrain.rolling_resistance", ValueType::object, nullptr, "RTOW per assembly: front, rear, trailer"),
-        typed("terrain.friction", ValueType::object, nullptr, "FMU per assembly (unused by OBS78B)"),
-        num("terrain.rolling_resistance.front", "1", 0.0, 0.0, 1.0, "RTOW(1): rolling-resistance coefficient, front support"),
-        num("terrain.rolling_resistance.rear", "1", 0.0, 0.0, 1.0, "RTOW(2): rolling-resistance coefficient, rear support"),
-        num("terrain.rolling_resistance.trailer", "1", 0.0, 0.0, 1.0, "RTOW(3): rolling-resistance coefficient, trailer"),
-        num("terrain.friction.front", "1", 0.0, 0.0, std::nullopt, "FMU(1): read, never used by OBS78B"),
-        num("terrain.friction.rear", "1", 0.0, 0.0, std::nullopt, "FMU(2): read, never used by OBS78B"),
-        num("terrain.friction.trailer", "1", 0.0, 0.0, std::nullopt, "FMU(3): read, never used by OBS78B"),
-        num("obstacle.height_in", "in", nullptr, 0.0, std::nullopt, "OBH: obstacle height (mound) or depth (ditch), >= 0"),
-        num("obstacle.approach_angle_deg", "deg", nullptr, 0.0, 360.0,
-            "OBAA: angle between approach ground and face; < 180 mound, 180 flat, > 180 ditch"),
-        num("obstacle.width_in", "in", nullptr, 0.0, std::nullopt, "OBW: top width of a mound, bottom width of a ditch"),
-        num("grade_percent", "%", 0.0, -1000.0, 1000.0, "GRADE: predominant slope"),
-        typed("options", ValueType::object, nullptr, "switches for the uncertain readings (README.md)"),
-        typed("options.tolerance", ValueType::string, "legacy", "solver tolerances: legacy (OBS78B's) or tight (converged reference)", {"legacy", "tight"}),
-        num("options.raf", "1", 0.5, 0.0, 2.0, "RAF (U1): weight of negative FSUM in FOO"),
-        num("options.clrmin_start_in", "in", 100.0, 0.0, std::nullopt, "CLRMIN start value (U2): caps the reported clearance"),
-        num("options.moveb_dmax", "in", 100.0, 0.0, std::nullopt, "MOVEB solver step bound DMAX (U13)"),
-        typed("options.ditch_bottom_check", ValueType::boolean, false, "E2: let case D1 fall through to D2 when the wheel would sink below the ditch bottom"),
-        typed("options.angle_snap", ValueType::boolean, true, "U4: the listing's angle snaps (1e-3, 1e-2 rad)"),
-        typed("options.spridler_profile", ValueType::string, "support", "U17: hub profile of a substituted spridler: support (listing) or own", {"support", "own"}),
+        object("vehicle").doc("the vehicle (configs/vehicles/*.json)"),
+        string("vehicle.title").by_default("").doc("vehicle identification"),
+        string("vehicle.label").by_default("").doc("provenance label (e.g. RECONSTRUCTED)"),
+        string("vehicle.source").by_default("").doc("where the data comes from"),
+        any("vehicle.notes").doc("free-form notes (ignored)"),
+        object("vehicle.units").doc("unit system: {length: in, force: lb, angle: deg}"),
+        string("vehicle.units.length").by_default("in").one_of({"in"}).doc("length unit"),
+        string("vehicle.units.force").by_default("lb").one_of({"lb"}).doc("force unit"),
+        string("vehicle.units.angle").by_default("deg").one_of({"deg"}).doc("angle unit"),
+        string("vehicle.type").one_of({"wheeled", "tracked"}).doc("NVEH: wheeled or tracked"),
+        string("vehicle.track").one_of({"girderized", "flexible"}).doc("NFL (tracked only): girderized (rigid) or flexible"),
+        integer("vehicle.unit_count", "").by_default(1).between(1, 2).doc("NUNITS: 1, or 2 with a trailer"),
+        number("vehicle.hitch_height_in", "in").at_least(0).doc("REFHT1: hitch height above ground, empty, at rest"),
+        number("vehicle.cg_height_in", "in").at_least(0).doc("CGZ1: empty prime-mover CG above ground"),
+        array("vehicle.supports").doc("the 2 prime-mover supports, front first"),
+        array("vehicle.bottom_profile").doc("XCLC1/YCLC1: bottom-profile points front to rear, at or ahead of the hitch"),
+        number("vehicle.bottom_profile[].x_in", "in").at_least(0).doc("point forward of the hitch"),
+        number("vehicle.bottom_profile[].z_in", "in").doc("point height above ground"),
+        array("vehicle.spridlers").doc("tracked only: front and rear sprocket/idler (supports 4, 5)"),
+        string("vehicle.spridlers[].name").by_default("").doc("label"),
+        number("vehicle.spridlers[].x_in", "in").doc("ELL(4|5): centre forward of the hitch"),
+        number("vehicle.spridlers[].z_in", "in").at_least(0).doc("ZS(4|5): centre height above ground"),
+        number("vehicle.spridlers[].radius_in", "in").at_least(0).doc("EFFRAD(4|5): radius (> 0)"),
+        boolean("vehicle.spridlers[].powered").by_default(false).doc("IP(4|5,1): read, not used by OBS78B"),
+        boolean("vehicle.spridlers[].braked").by_default(false).doc("IB(4|5,1): read, not used by OBS78B"),
+        object("vehicle.trailer").doc("unit_count = 2 only: the trailer (unit 2)"),
+        number("vehicle.trailer.tongue_weight_lb", "lb").at_least(0).doc("HTCHF2: vertical hitch force at rest"),
+        number("vehicle.trailer.cg_height_in", "in").at_least(0).doc("CGZ2: empty trailer CG above ground"),
+        object("vehicle.trailer.support").doc("support 3 (x_in < 0: behind the hitch)"),
+        array("vehicle.trailer.bottom_profile").doc("XCLC2/YCLC2: trailer bottom profile front to rear, behind the hitch"),
+        number("vehicle.trailer.bottom_profile[].x_in", "in").at_most(0).doc("point forward of the hitch (<= 0)"),
+        number("vehicle.trailer.bottom_profile[].z_in", "in").doc("point height above ground"),
+        object("terrain").doc("terrain-vehicle data (the control file)"),
+        string("terrain.description").by_default("").doc("free text"),
+        object("terrain.rolling_resistance").doc("RTOW per assembly: front, rear, trailer"),
+        object("terrain.friction").doc("FMU per assembly (unused by OBS78B)"),
+        number("terrain.rolling_resistance.front", "1").by_default(0.0).between(0, 1).doc("RTOW(1): rolling-resistance coefficient, front support"),
+        number("terrain.rolling_resistance.rear", "1").by_default(0.0).between(0, 1).doc("RTOW(2): rolling-resistance coefficient, rear support"),
+        number("terrain.rolling_resistance.trailer", "1").by_default(0.0).between(0, 1).doc("RTOW(3): rolling-resistance coefficient, trailer"),
+        number("terrain.friction.front", "1").by_default(0.0).at_least(0).doc("FMU(1): read, never used by OBS78B"),
+        number("terrain.friction.rear", "1").by_default(0.0).at_least(0).doc("FMU(2): read, never used by OBS78B"),
+        number("terrain.friction.trailer", "1").by_default(0.0).at_least(0).doc("FMU(3): read, never used by OBS78B"),
+        number("obstacle.height_in", "in").at_least(0).doc("OBH: obstacle height (mound) or depth (ditch), >= 0"),
+        number("obstacle.approach_angle_deg", "deg").between(0, 360).doc("OBAA: angle between approach ground and face; < 180 mound, 180 flat, > 180 ditch"),
+        number("obstacle.width_in", "in").at_least(0).doc("OBW: top width of a mound, bottom width of a ditch"),
+        number("grade_percent", "%").by_default(0.0).between(-1000, 1000).doc("GRADE: predominant slope"),
+        object("options").doc("switches for the uncertain readings (README.md)"),
+        string("options.tolerance").by_default("legacy").one_of({"legacy", "tight"}).doc("solver tolerances: legacy (OBS78B's) or tight (converged reference)"),
+        number("options.raf", "1").by_default(0.5).between(0, 2).doc("RAF (U1): weight of negative FSUM in FOO"),
+        number("options.clrmin_start_in", "in").by_default(100.0).at_least(0).doc("CLRMIN start value (U2): caps the reported clearance"),
+        number("options.moveb_dmax", "in").by_default(100.0).at_least(0).doc("MOVEB solver step bound DMAX (U13)"),
+        boolean("options.ditch_bottom_check").by_default(false).doc("E2: let case D1 fall through to D2 when the wheel would sink below the ditch bottom"),
+        boolean("options.angle_snap").by_default(true).doc("U4: the listing's angle snaps (1e-3, 1e-2 rad)"),
+        string("options.spridler_profile").by_default("support").one_of({"support", "own"}).doc("U17: hub profile of a substituted spridler: support (listing) or own"),
     };
     for (const std::string base : {"vehicle.supports[]", "vehicle.trailer.support"})
         for (auto& d : support_decls(base)) p.push_back(std::move(d));

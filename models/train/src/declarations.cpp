@@ -4,81 +4,50 @@
 
 #include "models/train/car_fields.hpp"
 #include "models/train/input.hpp"
+#include "sweep/parameter_builder.hpp"
 
 namespace sweep::models::train {
-namespace {
-
-ParameterDecl number(std::string path, std::string unit, json fallback, std::optional<double> min,
-                     std::optional<double> max, std::string description, bool min_exclusive = false) {
-    ParameterDecl d;
-    d.minimum_exclusive = min_exclusive;
-    d.path = std::move(path);
-    d.type = ValueType::number;
-    d.unit = std::move(unit);
-    d.default_value = std::move(fallback);
-    d.minimum = min;
-    d.maximum = max;
-    d.description = std::move(description);
-    return d;
-}
-
-}  // namespace
-
 const std::vector<ParameterDecl>& train_parameters() {
     static const std::vector<ParameterDecl> decls = [] {
+        using namespace sweep::declare;
         std::vector<ParameterDecl> d;
-        d.push_back({"car_types", ValueType::object, "", json::object(), std::nullopt, std::nullopt,
-                     "car type definitions by name (configs/cars/train-*.json); each holds the consist[] car "
-                     "fields below",
-                     {}});
-        d.push_back({"consist", ValueType::array, "", nullptr, std::nullopt, std::nullopt,
-                     "the cars, car 1 (rightmost, leading the impact) first: each a car type name or an object "
-                     "{\"type\": name, field overrides...}; at least 2 cars (NC)",
-                     {}});
-        d.push_back({"consist[]", ValueType::any, "", nullptr, std::nullopt, std::nullopt,
-                     "one car: a car type name, or an object with an optional \"type\" and per-car fields", {}});
-        d.push_back({"consist[].type", ValueType::string, "", "", std::nullopt, std::nullopt,
-                     "car type name (a key of car_types); empty or absent: the object gives every field itself", {}});
+        d.push_back(object("car_types").by_default(json::object())
+                        .doc("car type definitions by name (configs/cars/train-*.json); each holds the consist[] car "
+                             "fields below"));
+        d.push_back(array("consist")
+                        .doc("the cars, car 1 (rightmost, leading the impact) first: each a car type name or an object "
+                             "{\"type\": name, field overrides...}; at least 2 cars (NC)"));
+        d.push_back(any("consist[]").doc("one car: a car type name, or an object with an optional \"type\" and per-car fields"));
+        d.push_back(string("consist[].type").by_default("")
+                        .doc("car type name (a key of car_types); empty or absent: the object gives every field itself"));
         for (const auto& f : car_fields()) {
-            json fallback = f.fallback ? json(*f.fallback) : json(nullptr);
-            d.push_back(number("consist[]." + std::string(f.key), std::string(f.unit), fallback, f.range.min,
-                               f.range.max,
-                               std::string(f.fortran) + ": " + std::string(f.description), f.range.min_exclusive));
+            d.push_back(number("consist[]." + std::string(f.key), std::string(f.unit))
+                            .by_default(f.fallback ? json(*f.fallback) : json(nullptr))
+                            .within(f.range)
+                            .doc(std::string(f.fortran) + ": " + std::string(f.description)));
         }
-        d.push_back(number("impact_speed_mph", "mph", nullptr, 0.0, std::nullopt,
-                           "SPEED: speed of cars 1..impacted_car-1 toward the standing cars"));
-        ParameterDecl im;
-        im.path = "impacted_car";
-        im.type = ValueType::integer;
-        im.unit = "1";
-        im.minimum = 2.0;
-        im.description = "IM: number of the first impacted (standing) car, 2..NC";
-        d.push_back(im);
-        d.push_back({"options", ValueType::object, "", json::object(), std::nullopt, std::nullopt,
-                     "model options (IJK, IT, IC)", {}});
-        d.push_back({"options.degrees_of_freedom", ValueType::string, "", "lading", std::nullopt, std::nullopt,
-                     "IJK: body (1, 6 states per car), lading (2, +lading), trucks (3, +front/rear truck "
-                     "longitudinal), lading_and_trucks (4)",
-                     dof_choices()});
-        d.push_back({"options.truck_friction", ValueType::string, "", "coulomb", std::nullopt, std::nullopt,
-                     "IT: friction in the truck vertical force, coulomb (1: truck_friction_force_kips) or "
-                     "viscous (2: truck_damping_kip_s_per_in)",
-                     truck_friction_choices()});
-        d.push_back({"options.impacted_end_coupled", ValueType::boolean, "", false, std::nullopt, std::nullopt,
-                     "IC: true if the couplers at the impacted end engage (carry tension) after impact", {}});
-        d.push_back({"integration", ValueType::object, "", json::object(), std::nullopt, std::nullopt,
-                     "RKGS controls (PRMT, ST1)", {}});
-        d.push_back(number("integration.t_start_s", "s", 0.0, std::nullopt, std::nullopt, "PRMT(1): initial time"));
-        d.push_back(number("integration.t_end_s", "s", 0.8, std::nullopt, std::nullopt,
-                           "PRMT(2): final time (> t_start_s)"));
-        d.push_back(number("integration.step_s", "s", 0.002, 0.0, std::nullopt,
-                           "PRMT(3): initial increment; RKGS takes double steps of twice this", true));
-        d.push_back(number("integration.accuracy", "1", 0.1, 0.0, std::nullopt,
-                           "PRMT(4): upper error bound of the step-doubling test", true));
-        d.push_back(number("integration.print_step_s", "s", 0.004, 0.0, std::nullopt,
-                           "ST1: print interval (>= 2 step_s); also when XCO and SPO advance, so results "
-                           "depend on it as in the original",
-                           true));
+        d.push_back(number("impact_speed_mph", "mph").at_least(0)
+                        .doc("SPEED: speed of cars 1..impacted_car-1 toward the standing cars"));
+        d.push_back(integer("impacted_car").at_least(2).doc("IM: number of the first impacted (standing) car, 2..NC"));
+        d.push_back(object("options").by_default(json::object()).doc("model options (IJK, IT, IC)"));
+        d.push_back(string("options.degrees_of_freedom").by_default("lading").one_of(dof_choices())
+                        .doc("IJK: body (1, 6 states per car), lading (2, +lading), trucks (3, +front/rear truck "
+                             "longitudinal), lading_and_trucks (4)"));
+        d.push_back(string("options.truck_friction").by_default("coulomb").one_of(truck_friction_choices())
+                        .doc("IT: friction in the truck vertical force, coulomb (1: truck_friction_force_kips) or "
+                             "viscous (2: truck_damping_kip_s_per_in)"));
+        d.push_back(boolean("options.impacted_end_coupled").by_default(false)
+                        .doc("IC: true if the couplers at the impacted end engage (carry tension) after impact"));
+        d.push_back(object("integration").by_default(json::object()).doc("RKGS controls (PRMT, ST1)"));
+        d.push_back(number("integration.t_start_s", "s").by_default(0.0).doc("PRMT(1): initial time"));
+        d.push_back(number("integration.t_end_s", "s").by_default(0.8).doc("PRMT(2): final time (> t_start_s)"));
+        d.push_back(number("integration.step_s", "s").by_default(0.002).above(0)
+                        .doc("PRMT(3): initial increment; RKGS takes double steps of twice this"));
+        d.push_back(number("integration.accuracy", "1").by_default(0.1).above(0)
+                        .doc("PRMT(4): upper error bound of the step-doubling test"));
+        d.push_back(number("integration.print_step_s", "s").by_default(0.004).above(0)
+                        .doc("ST1: print interval (>= 2 step_s); also when XCO and SPO advance, so results "
+                             "depend on it as in the original"));
         return d;
     }();
     return decls;

@@ -1,0 +1,82 @@
+// Building a model's parameter declarations (sweep::ParameterDecl) so that each reads as one line:
+//
+//   using namespace sweep::declare;
+//   number("vehicle.wheelbase_in", "in").above(0).doc("distance the rear axle trails the front")
+//   number("time_limit_s", "s").by_default(10.0).above(0).doc("time limit of the run")
+//   integer("solver.max_passes").by_default(31).between(1, 10000).doc("passes per step")
+//   string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format")
+//   object("vehicle").doc("two-axle vehicle")
+//
+// Without by_default() a parameter is required (or has no single default). at_least/above set an
+// inclusive/exclusive minimum ("0 rejected": above(0)), at_most/below a maximum. A builder converts
+// to a ParameterDecl wherever one is expected.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sweep/input.hpp"
+#include "sweep/model.hpp"
+
+namespace sweep::declare {
+
+class ParameterBuilder {
+public:
+    ParameterBuilder(std::string path, ValueType type, std::string unit) {
+        decl_.path = std::move(path);
+        decl_.type = type;
+        decl_.unit = std::move(unit);
+    }
+
+    ParameterBuilder& by_default(json value) { decl_.default_value = std::move(value); return *this; }
+    ParameterBuilder& at_least(double min) { decl_.minimum = min; decl_.minimum_exclusive = false; return *this; }
+    ParameterBuilder& above(double min) { decl_.minimum = min; decl_.minimum_exclusive = true; return *this; }
+    ParameterBuilder& at_most(double max) { decl_.maximum = max; decl_.maximum_exclusive = false; return *this; }
+    ParameterBuilder& below(double max) { decl_.maximum = max; decl_.maximum_exclusive = true; return *this; }
+    ParameterBuilder& between(double min, double max) { return at_least(min).at_most(max); }
+    // The bounds of a Range the model's input reader checks (sweep/input.hpp).
+    ParameterBuilder& within(const Range& range) {
+        decl_.minimum = range.min;
+        decl_.maximum = range.max;
+        decl_.minimum_exclusive = range.min_exclusive;
+        decl_.maximum_exclusive = range.max_exclusive;
+        return *this;
+    }
+    ParameterBuilder& one_of(std::vector<std::string> choices) { decl_.choices = std::move(choices); return *this; }
+    ParameterBuilder& doc(std::string description) { decl_.description = std::move(description); return *this; }
+
+    const ParameterDecl& decl() const noexcept { return decl_; }
+    operator ParameterDecl() const { return decl_; }  // NOLINT(google-explicit-constructor): reads as a declaration
+
+private:
+    ParameterDecl decl_;
+};
+
+// A number with its unit ("in", "lb/in", "1" for dimensionless).
+inline ParameterBuilder number(std::string path, std::string unit) {
+    return {std::move(path), ValueType::number, std::move(unit)};
+}
+// A count or an index; dimensionless unless a unit is given.
+inline ParameterBuilder integer(std::string path, std::string unit = "1") {
+    return {std::move(path), ValueType::integer, std::move(unit)};
+}
+inline ParameterBuilder boolean(std::string path) { return {std::move(path), ValueType::boolean, ""}; }
+inline ParameterBuilder string(std::string path) { return {std::move(path), ValueType::string, ""}; }
+inline ParameterBuilder object(std::string path) { return {std::move(path), ValueType::object, ""}; }
+inline ParameterBuilder array(std::string path) { return {std::move(path), ValueType::array, ""}; }
+// Any JSON value: a container the model's check() validates, or a value of more than one type.
+inline ParameterBuilder any(std::string path) { return {std::move(path), ValueType::any, ""}; }
+
+// The bounds of a declaration as a Range, for checks outside the engine's validator (an importer
+// holding a legacy file's values to what the model declares).
+inline Range range_of(const ParameterDecl& d) {
+    Range r;
+    r.min = d.minimum;
+    r.max = d.maximum;
+    r.min_exclusive = d.minimum_exclusive;
+    r.max_exclusive = d.maximum_exclusive;
+    return r;
+}
+
+}  // namespace sweep::declare
