@@ -13,23 +13,23 @@ std::vector<ParameterDecl> build_parameters() {
     p.push_back(string("title").by_default("").doc("problem title (ITITLE, card 27)"));
     p.push_back(object("vehicle").doc("two-axle vehicle (cards 8-20)"));
     p.push_back(string("vehicle.name").by_default("").doc("vehicle classification (ICLASS, card 28)"));
-    p.push_back(number("vehicle.wheelbase_in", "in").at_least(0).doc("distance the rear axle trails the front (|X1(2)|, card 8); > 0"));
-    p.push_back(number("vehicle.pitch_inertia_factor", "1").by_default(1.0).at_least(0)
+    p.push_back(number("vehicle.wheelbase_in", "in").above(0).doc("distance the rear axle trails the front (|X1(2)|, card 8); > 0"));
+    p.push_back(number("vehicle.pitch_inertia_factor", "1").by_default(1.0).above(0)
                     .doc("multiplies the pitch inertia BIZ = BM0*X12^2/12 (XFAKE(9)); > 0"));
-    p.push_back(number("vehicle.roll_inertia_factor", "1").by_default(1.0).at_least(0)
+    p.push_back(number("vehicle.roll_inertia_factor", "1").by_default(1.0).above(0)
                     .doc("multiplies the roll inertia BIX = BM0*(W1^2+W2^2)/24 (XFAKE(10)); > 0"));
     for (const std::string axle : {"front", "rear"}) {
         const std::string j = axle == "front" ? "1" : "2";
         const std::string a = "vehicle." + axle;
         p.push_back(object(a).doc(axle + " axle (axle " + j + ")"));
-        p.push_back(number(a + ".track_width_in", "in").at_least(0).doc("track width W(" + j + ") (card 9); > 0"));
-        p.push_back(number(a + ".assembly_weight_lb", "lb").at_least(0)
+        p.push_back(number(a + ".track_width_in", "in").above(0).doc("track width W(" + j + ") (card 9); > 0"));
+        p.push_back(number(a + ".assembly_weight_lb", "lb").above(0)
                         .doc("weight of axle, differential, brakes and tires AXAWT(" + j + ") (card 10); > 0 and below the axle's static load"));
         for (const std::string side : {"right", "left"}) {
             const std::string s = a + "." + side;
             const std::string f = side == "right" ? "R" : "L";
             p.push_back(object(s).doc(axle + " " + side + " wheel"));
-            p.push_back(number(s + ".static_load_lb", "lb").at_least(0).doc("static wheel load AXWT" + f + "(" + j + ") (cards 19-20); > 0"));
+            p.push_back(number(s + ".static_load_lb", "lb").above(0).doc("static wheel load AXWT" + f + "(" + j + ") (cards 19-20); > 0"));
             p.push_back(number(s + ".suspension_stiffness_lb_per_in", "lb/in").at_least(0).doc("suspension spring rate SK" + f + "(" + j + ") (cards 11-12)"));
             p.push_back(number(s + ".suspension_damping_lb_s_per_in", "lb*s/in").at_least(0).doc("suspension damping CS" + f + "(" + j + ") (cards 13-14)"));
             p.push_back(number(s + ".tire_stiffness_lb_per_in", "lb/in").at_least(0).doc("tire spring rate TK" + f + "(" + j + ") (cards 15-16)"));
@@ -46,7 +46,7 @@ std::vector<ParameterDecl> build_parameters() {
             p.push_back(object(s).doc("pavement under the " + axle + " " + side + " wheel"));
             p.push_back(number(s + ".stiffness_lb_per_in", "lb/in").at_least(0).doc("pavement or subgrade stiffness PK" + f + "(" + j + ")"));
             p.push_back(number(s + ".damping_lb_s_per_in", "lb*s/in").at_least(0).doc("pavement damping CP" + f + "(" + j + ")"));
-            p.push_back(number(s + ".vibrating_weight_lb", "lb").at_least(0).doc("weight of soil vibrating with the wheel PVWT" + f + "(" + j + "); > 0"));
+            p.push_back(number(s + ".vibrating_weight_lb", "lb").above(0).doc("weight of soil vibrating with the wheel PVWT" + f + "(" + j + "); > 0"));
         }
     }
     p.push_back(object("crossing").doc("grade crossing profile (FUNCTION XBUMP, cards 2-3); absent: none"));
@@ -86,15 +86,15 @@ std::vector<ParameterDecl> build_parameters() {
         p.push_back(exit);
     }
     p.push_back(object("bumps").doc("full-sine bumps on both wheel paths (FUNCTION FBUMP, card 29); absent: none"));
-    p.push_back(number("bumps.start_in", "in").at_least(0).doc("start of the first bump (STRBMP); > 0"));
+    p.push_back(number("bumps.start_in", "in").above(0).doc("start of the first bump (STRBMP); > 0"));
     p.push_back(number("bumps.height_in", "in").doc("amplitude of the sine (BMPHT)"));
-    p.push_back(number("bumps.width_in", "in").at_least(0).doc("length of one full sine (BMPWDT); > 0"));
+    p.push_back(number("bumps.width_in", "in").above(0).doc("length of one full sine (BMPWDT); > 0"));
     p.push_back(number("bumps.spacing_in", "in").at_least(0).doc("start-to-start spacing (BMPSPA); default: width_in"));
     p.push_back(integer("bumps.count").by_default(4).between(0, 100000).doc("number of bumps (NMBMPS; the listing forces 4)"));
     p.push_back(object("profile").doc("profile points and tire contact averaging (PRFAVG)"));
-    p.push_back(number("profile.spacing_in", "in").at_least(0)
+    p.push_back(number("profile.spacing_in", "in").above(0)
                     .doc("spacing of profile points (DSPACE); > 0; the time step is spacing/speed"));
-    p.push_back(number("profile.length_in", "in").at_least(0)
+    p.push_back(number("profile.length_in", "in").above(0)
                     .doc("profile length (points = length/spacing); default: the measured file's length, else the listing's "
                          "rule for a crossing (whole 750-point records covering A1..A2); required otherwise"));
     p.push_back(number("profile.contact_length_in", "in").by_default(8.0).at_least(0)
@@ -106,12 +106,12 @@ std::vector<ParameterDecl> build_parameters() {
     p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
     p.push_back(number("profile.measured.scale", "1").by_default(1.0).doc("multiplies the measured heights (XFAKE(8))"));
     p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from"));
-    p.push_back(number("speed_mph", "mph").at_least(0).doc("vehicle speed (SPEED, card 29); > 0 (the listing advises 6-65 mph)"));
-    p.push_back(number("time_limit_s", "s").by_default(10.0).at_least(0).doc("time limit of the run (TLIM, card 7); > 0"));
+    p.push_back(number("speed_mph", "mph").above(0).doc("vehicle speed (SPEED, card 29); > 0 (the listing advises 6-65 mph)"));
+    p.push_back(number("time_limit_s", "s").by_default(10.0).above(0).doc("time limit of the run (TLIM, card 7); > 0"));
     p.push_back(integer("output_every_steps").by_default(2).at_least(1)
                     .doc("output (and Maysmeter sample) every N steps (IFREQ, set to 2 by DRIVER)"));
     p.push_back(object("solver").doc("Newmark iteration controls"));
-    p.push_back(number("solver.tolerance", "in/s^2").by_default(0.01).at_least(0)
+    p.push_back(number("solver.tolerance", "in/s^2").by_default(0.01).above(0)
                     .doc("closure tolerance on every acceleration, absolute (CLOTOL, card 7); > 0"));
     p.push_back(integer("solver.max_passes").by_default(31).between(1, 10000)
                     .doc("passes per step before a step is cut off (the listing: 31)"));
