@@ -37,6 +37,17 @@ struct EqsolResult {
 // `residual(x, f)` fills f (same size as x). It may be called many times; it must be pure.
 inline constexpr int max_restarts = 3;
 
+// One hybrj run from x (at most maxfev calls; first step bound factor * |x|).
+template <int N, class Functor>
+void run_hybrj(Functor& functor, SmallVector& x, double factor, Eigen::Index maxfev, const SmallVector* known_f) {
+    SmallHybridSolver<Functor, N> solver(functor);
+    solver.parameters.maxfev = maxfev;
+    solver.parameters.xtol = 1e-14;
+    solver.parameters.factor = factor;
+    auto status = solver.solveInit(x, known_f);
+    while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
+}
+
 template <class Residual>
 EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& settings) {
     struct Functor {
@@ -108,9 +119,6 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
             if (functor.best.x.size() == 0) break;
             x = functor.best.x;
         }
-        SmallHybridSolver<Functor> solver(functor);
-        solver.parameters.maxfev = settings.maxfun - functor.best.calls;
-        solver.parameters.xtol = 1e-14;
         double bound = settings.dmax;
         if (settings.cauchy_first_step && attempt == 0) {
             SmallMatrix jac(n, n);
@@ -123,12 +131,18 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
             functor.cached_jac = jac;
         }
         const double xnorm = x.norm();
-        solver.parameters.factor = xnorm > 0.0 ? bound / xnorm : bound;
+        const double factor = xnorm > 0.0 ? bound / xnorm : bound;
         const SmallVector* known_f = attempt > 0 ? &functor.best.f
                                      : settings.cauchy_first_step ? &functor.df_f0
                                                                   : nullptr;
-        auto status = solver.solveInit(x, known_f);
-        while (status == Eigen::HybridNonLinearSolverSpace::Running) status = solver.solveOneStep(x);
+        const Eigen::Index maxfev = settings.maxfun - functor.best.calls;
+        switch (n) {  // the solver for the model's sizes (MOVEB 3-5, FORCES 3 or 6), else any size
+        case 3: run_hybrj<3>(functor, x, factor, maxfev, known_f); break;
+        case 4: run_hybrj<4>(functor, x, factor, maxfev, known_f); break;
+        case 5: run_hybrj<5>(functor, x, factor, maxfev, known_f); break;
+        case 6: run_hybrj<6>(functor, x, factor, maxfev, known_f); break;
+        default: run_hybrj<Eigen::Dynamic>(functor, x, factor, maxfev, known_f); break;
+        }
     }
 
     EqsolResult out = std::move(functor.best);

@@ -32,7 +32,9 @@ using Rotations = std::array<Eigen::JacobiRotation<double>, small_max>;
 // machinery, which was the largest single cost: one block, max |v_i| as the scale, and the sum of
 // squares in the order of Eigen's SSE2 reduction (two lanes over pairs, the pairs of a second
 // accumulator folded in, then the odd tail). No FMA: the build targets baseline x86-64.
-inline double stable_norm(const double* v, Eigen::Index n) {
+template <int N = Eigen::Dynamic>
+inline double stable_norm(const double* v, Eigen::Index runtime_n) {
+    const Eigen::Index n = size_or<N>(runtime_n);
     if (n == 1) return std::abs(v[0]);
     double e[small_max];
     double max_abs = 0.;
@@ -88,16 +90,20 @@ inline double stable_norm(const double* v, Eigen::Index n) {
     }
     return scale * std::sqrt(ssq);
 }
-inline double stable_norm(const SmallVector& v) { return stable_norm(v.data(), v.size()); }
+template <int N = Eigen::Dynamic>
+inline double stable_norm(const SmallVector& v) {
+    return stable_norm<N>(v.data(), v.size());
+}
 
 // hybrj's dogleg (diag = 1). Eigen's row(j).tail().dot() over a row of the column-major R has no
 // packet access: a plain sum from the first product.
+template <int N = Eigen::Dynamic>
 inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delta, SmallVector& x) {
     using Index = Eigen::Index;
     Index i, j;
     double sum, temp, alpha, bnorm, gnorm, qnorm, sgnorm;
     const double epsmch = Eigen::NumTraits<double>::epsilon();
-    const Index n = qrfac.cols();
+    const Index n = size_or<N>(qrfac.cols());
     double wa1[small_max], wa2[small_max];
     for (j = n - 1; j >= 0; --j) {
         temp = qrfac(j, j);
@@ -113,12 +119,12 @@ inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delt
             x[j] = (qtb[j] - dot) / temp;
         }
     }
-    qnorm = stable_norm(x);
+    qnorm = stable_norm<N>(x);
     if (qnorm <= delta) return;
     for (i = 0; i < n; ++i) wa1[i] = 0.;
     for (j = 0; j < n; ++j)
         for (i = j; i < n; ++i) wa1[i] += qrfac(j, i) * qtb[j];
-    gnorm = stable_norm(wa1, n);
+    gnorm = stable_norm<N>(wa1, n);
     sgnorm = 0.;
     alpha = delta / qnorm;
     if (gnorm == 0.) goto algo_end;
@@ -128,11 +134,11 @@ inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delt
         for (i = j; i < n; ++i) sum += qrfac(j, i) * wa1[i];
         wa2[j] = sum;
     }
-    temp = stable_norm(wa2, n);
+    temp = stable_norm<N>(wa2, n);
     sgnorm = gnorm / temp / temp;
     alpha = 0.;
     if (sgnorm >= delta) goto algo_end;
-    bnorm = stable_norm(qtb);
+    bnorm = stable_norm<N>(qtb);
     temp = bnorm / gnorm * (bnorm / qnorm) * (sgnorm / delta);
     temp = temp - delta / qnorm * Eigen::numext::abs2(sgnorm / delta) +
            std::sqrt(Eigen::numext::abs2(temp - delta / qnorm) +
@@ -143,11 +149,12 @@ algo_end:
     for (i = 0; i < n; ++i) x[i] = temp * wa1[i] + alpha * x[i];
 }
 
+template <int N = Eigen::Dynamic>
 inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Rotations& w_givens, SmallVector& v,
                    SmallVector& w, bool* sing) {
     using Index = Eigen::Index;
     const Eigen::JacobiRotation<double> identity(1, 0);
-    const Index m = s.rows(), n = s.cols();
+    const Index m = size_or<N>(s.rows()), n = size_or<N>(s.cols());
     Index i, j = 1;
     double temp;
     Eigen::JacobiRotation<double> givens;
@@ -166,7 +173,7 @@ inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Ro
         } else
             v_givens[j] = identity;
     }
-    w += v[n - 1] * u;
+    for (i = 0; i < n; ++i) w[i] += v[n - 1] * u[i];
     *sing = false;
     for (j = 0; j < n - 1; ++j) {
         if (w[j] != 0.) {
@@ -185,7 +192,10 @@ inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Ro
     if (s(j, j) == 0.) *sing = true;
 }
 
-inline void r1mpyq(Eigen::Index m, Eigen::Index n, double* a, const Rotations& v_givens, const Rotations& w_givens) {
+template <int M = Eigen::Dynamic, int N = Eigen::Dynamic>
+inline void r1mpyq(Eigen::Index runtime_m, Eigen::Index runtime_n, double* a, const Rotations& v_givens,
+                   const Rotations& w_givens) {
+    const Eigen::Index m = size_or<M>(runtime_m), n = size_or<N>(runtime_n);
     for (Eigen::Index j = n - 2; j >= 0; --j)
         for (Eigen::Index i = 0; i < m; ++i) {
             const double temp = v_givens[j].c() * a[i + m * j] - v_givens[j].s() * a[i + m * (n - 1)];
@@ -204,7 +214,7 @@ inline void r1mpyq(Eigen::Index m, Eigen::Index n, double* a, const Rotations& v
 
 // hybrj with external scaling (the only mode EQSOL uses). Functor: int operator()(x, f),
 // int recall(f_known, f) (a call whose f is known) and int df(x, f_at_x, jac), negative to stop.
-template <class Functor>
+template <class Functor, int N = Eigen::Dynamic>
 class SmallHybridSolver {
 public:
     using Status = Eigen::HybridNonLinearSolverSpace::Status;
@@ -224,7 +234,7 @@ public:
 
     // `known_f`: f at x when it was computed before (see the functor's recall), else nullptr
     Status solveInit(SmallVector& x, const SmallVector* known_f = nullptr) {
-        n_ = x.size();
+        n_ = size_or<N>(x.size());
         wa1_.resize(n_); wa2_.resize(n_); wa3_.resize(n_); wa4_.resize(n_);
         fvec.resize(n_);
         qtf.resize(n_);
@@ -236,7 +246,7 @@ public:
         nfev = 1;
         if ((known_f ? functor_.recall(*known_f, fvec) : functor_(x, fvec)) < 0)
             return Eigen::HybridNonLinearSolverSpace::UserAsked;
-        fnorm = small_detail::stable_norm(fvec);
+        fnorm = small_detail::stable_norm<N>(fvec);
         iter = 1;
         ncsuc_ = ncfail_ = nslow1_ = nslow2_ = 0;
         return Eigen::HybridNonLinearSolverSpace::Running;
@@ -249,27 +259,30 @@ public:
         if (functor_.df(x, &fvec, fjac) < 0) return UserAsked;  // fvec is f(x)
         ++njev;  // (hybrj's column norms of the Jacobian set diag only in its mode 1: not computed)
         if (iter == 1) {
-            xnorm_ = small_detail::stable_norm(x);
+            xnorm_ = small_detail::stable_norm<N>(x);
             delta_ = parameters.factor * xnorm_;
             if (delta_ == 0.) delta_ = parameters.factor;
         }
-        R = fjac;  // QR of the Jacobian: R (and the reflectors), then fjac = Q and qtf = Q^T f
-        small_kernels::householder_qr(R, tau_);
-        small_kernels::householder_q(R, tau_, fjac);
-        small_kernels::transpose_times(fjac, fvec, qtf);
+        R.resize(n_, n_);  // QR of the Jacobian: R (and the reflectors), then fjac = Q and qtf = Q^T f
+        for (Eigen::Index k = 0; k < n_ * n_; ++k) R.data()[k] = fjac.data()[k];
+        small_kernels::householder_qr<N>(R, tau_);
+        small_kernels::householder_q<N>(R, tau_, fjac);
+        small_kernels::transpose_times<N>(fjac, fvec, qtf);
         for (;;) {
-            small_detail::dogleg(R, qtf, delta_, wa1_);
-            wa1_ = -wa1_;
-            wa2_ = x + wa1_;
-            const double pnorm = small_detail::stable_norm(wa1_);
+            small_detail::dogleg<N>(R, qtf, delta_, wa1_);
+            for (Eigen::Index i = 0; i < n_; ++i) {
+                wa1_[i] = -wa1_[i];
+                wa2_[i] = x[i] + wa1_[i];
+            }
+            const double pnorm = small_detail::stable_norm<N>(wa1_);
             if (iter == 1) delta_ = (std::min)(delta_, pnorm);
             if (functor_(wa2_, wa4_) < 0) return UserAsked;
             ++nfev;
-            const double fnorm1 = small_detail::stable_norm(wa4_);
+            const double fnorm1 = small_detail::stable_norm<N>(wa4_);
             double actred = -1.;
             if (fnorm1 < fnorm) actred = 1. - Eigen::numext::abs2(fnorm1 / fnorm);
-            small_kernels::upper_times_plus(R, wa1_, qtf, wa3_);  // R p + Q^T f
-            const double temp = small_detail::stable_norm(wa3_);
+            small_kernels::upper_times_plus<N>(R, wa1_, qtf, wa3_);  // R p + Q^T f
+            const double temp = small_detail::stable_norm<N>(wa3_);
             double prered = 0.;
             if (temp < fnorm) prered = 1. - Eigen::numext::abs2(temp / fnorm);
             double ratio = 0.;
@@ -285,9 +298,11 @@ public:
                 if (std::abs(ratio - 1.) <= .1) delta_ = pnorm / .5;
             }
             if (ratio >= 1e-4) {
-                x = wa2_;
-                fvec = wa4_;
-                xnorm_ = small_detail::stable_norm(wa2_);
+                for (Eigen::Index i = 0; i < n_; ++i) {
+                    x[i] = wa2_[i];
+                    fvec[i] = wa4_[i];
+                }
+                xnorm_ = small_detail::stable_norm<N>(wa2_);
                 fnorm = fnorm1;
                 ++iter;
             }
@@ -301,14 +316,15 @@ public:
             if (nslow2_ == 5) return NotMakingProgressJacobian;
             if (nslow1_ == 10) return NotMakingProgressIterations;
             if (ncfail_ == 2) break;
-            wa1_ /= pnorm;
-            small_kernels::transpose_times(fjac, wa4_, wa2_);
-            if (ratio >= 1e-4) qtf = wa2_;
-            wa2_ = (wa2_ - wa3_) / pnorm;
+            for (Eigen::Index i = 0; i < n_; ++i) wa1_[i] /= pnorm;
+            small_kernels::transpose_times<N>(fjac, wa4_, wa2_);
+            if (ratio >= 1e-4)
+                for (Eigen::Index i = 0; i < n_; ++i) qtf[i] = wa2_[i];
+            for (Eigen::Index i = 0; i < n_; ++i) wa2_[i] = (wa2_[i] - wa3_[i]) / pnorm;
             bool sing = false;
-            small_detail::r1updt(R, wa1_, v_givens, w_givens, wa2_, wa3_, &sing);
-            small_detail::r1mpyq(n_, n_, fjac.data(), v_givens, w_givens);
-            small_detail::r1mpyq(1, n_, qtf.data(), v_givens, w_givens);
+            small_detail::r1updt<N>(R, wa1_, v_givens, w_givens, wa2_, wa3_, &sing);
+            small_detail::r1mpyq<N, N>(n_, n_, fjac.data(), v_givens, w_givens);
+            small_detail::r1mpyq<1, N>(1, n_, qtf.data(), v_givens, w_givens);
             jeval = false;
         }
         return Running;

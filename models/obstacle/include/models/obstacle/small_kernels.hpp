@@ -83,8 +83,9 @@ inline void reflect_columns(double* a, Index stride, Index cols, const double* e
 
 // In place: R on and above the diagonal, the essential parts of the reflectors below it, and
 // their coefficients in tau (Eigen's householder_qr_inplace_unblocked with makeHouseholder).
+template <int N = Eigen::Dynamic>
 inline void householder_qr(SmallMatrix& a, SmallVector& tau) {
-    const Index n = a.rows();
+    const Index n = size_or<N>(a.rows());
     tau.resize(n);
     double* data = a.data();
     for (Index k = 0; k < n; ++k) {
@@ -109,8 +110,9 @@ inline void householder_qr(SmallMatrix& a, SmallVector& tau) {
 }
 
 // Q = H_0 H_1 ... H_{n-1} from householder_qr's output (Eigen's HouseholderSequence::evalTo).
+template <int N = Eigen::Dynamic>
 inline void householder_q(const SmallMatrix& qr, const SmallVector& tau, SmallMatrix& q) {
-    const Index n = qr.rows();
+    const Index n = size_or<N>(qr.rows());
     q.setIdentity(n, n);
     for (Index k = n - 1; k >= 0; --k) {
         const Index m = n - k - 1;
@@ -119,15 +121,17 @@ inline void householder_q(const SmallMatrix& qr, const SmallVector& tau, SmallMa
 }
 
 // out = a^T v (a square)
+template <int N = Eigen::Dynamic>
 inline void transpose_times(const SmallMatrix& a, const SmallVector& v, SmallVector& out) {
-    const Index n = a.rows();
+    const Index n = size_or<N>(a.rows());
     out.resize(n);
     for (Index i = 0; i < n; ++i) out[i] = gemv_dot(a.data() + i * n, v.data(), n);
 }
 
 // out = upper(r) v + add
+template <int N = Eigen::Dynamic>
 inline void upper_times_plus(const SmallMatrix& r, const SmallVector& v, const SmallVector& add, SmallVector& out) {
-    const Index n = r.rows();
+    const Index n = size_or<N>(r.rows());
     double sum[small_max] = {};
     for (Index k = 0; k < n; ++k)
         for (Index i = 0; i <= k; ++i) sum[i] += v[k] * r(i, k);

@@ -15,4 +15,11 @@ using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_max, 1>;
 using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, small_max, small_max>;
 static_assert(small_max >= EIGEN_CACHEFRIENDLY_PRODUCT_THRESHOLD, "keep Eigen's gemv kernels (see above)");
 
+// The size n of a system: the template argument N when the solver is instantiated for one size
+// (EQSOL does so for 3..6 unknowns: its short loops then unroll), else the run-time size.
+template <int N>
+constexpr Eigen::Index size_or(Eigen::Index runtime) {
+    return N == Eigen::Dynamic ? runtime : N;
+}
+
 }  // namespace sweep::obstacle
