@@ -42,11 +42,27 @@ Range above(double min) {
     r.min_exclusive = true;
     return r;
 }
-Range between(double min, double max) {
-    Range r;
-    r.min = min;
-    r.max = max;
-    return r;
+// IM names a car of this consist: the message says where its upper bound comes from.
+int read_impacted_car(const InputView& root, int cars) {
+    const std::string expected = "an integer in [2, N], N = " + std::to_string(cars) + " cars in the consist";
+    if (!root.has("impacted_car")) root.fail("impacted_car", "missing required field (expected " + expected + ")");
+    const long long im = root.integer("impacted_car");
+    if (im < 2 || im > cars) {
+        root.fail("impacted_car", "value " + std::to_string(im) + " out of range for \"impacted_car\" (expected " +
+                                      expected + ")");
+    }
+    return static_cast<int>(im);
+}
+
+// PRMT(2) > PRMT(1): the bound is another field, so the message names both.
+double read_t_end(const InputView& integration, double t_start_s, double fallback) {
+    const double t_end_s = integration.number_or("t_end_s", fallback);
+    if (!(t_end_s > t_start_s)) {
+        integration.fail("t_end_s", "value " + format_number(t_end_s) +
+                                        " out of range for \"integration.t_end_s\" (expected a number > "
+                                        "integration.t_start_s = " + format_number(t_start_s) + " s)");
+    }
+    return t_end_s;
 }
 
 // A consist entry may name its type; a car type may carry a free-text description.
@@ -169,13 +185,13 @@ Problem parse_problem(const nlohmann::json& input) {
     }
 
     problem.impact_speed_mph = root.number("impact_speed_mph", at_least(0.0));
-    problem.impacted_car = static_cast<int>(root.integer("impacted_car", between(2.0, static_cast<double>(n))));
+    problem.impacted_car = read_impacted_car(root, n);
 
     if (auto integ = root.optional_object("integration")) {
         integ->only({"t_start_s", "t_end_s", "step_s", "accuracy", "print_step_s"});
         auto& c = problem.integration;
         c.t_start_s = integ->number_or("t_start_s", c.t_start_s);
-        c.t_end_s = integ->number_or("t_end_s", c.t_end_s, above(c.t_start_s));
+        c.t_end_s = read_t_end(*integ, c.t_start_s, c.t_end_s);
         c.step_s = integ->number_or("step_s", c.step_s, above(0.0));
         c.accuracy = integ->number_or("accuracy", c.accuracy, above(0.0));
         c.print_step_s = integ->number_or("print_step_s", c.print_step_s, above(0.0));

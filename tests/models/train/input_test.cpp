@@ -123,9 +123,14 @@ TEST(TrainInput, AtLeastTwoCars) {
 TEST(TrainInput, ImpactedCarOutOfRange) {
     json in = input();
     in["impacted_car"] = 4;
-    expect_error(in, "/impacted_car", "value 4 out of range (expected an integer in [2, 3])");
+    expect_error(in, "/impacted_car",
+                 "value 4 out of range for \"impacted_car\" (expected an integer in [2, N], N = 3 cars in the consist)");
     in["impacted_car"] = 1;
-    expect_error(in, "/impacted_car", "value 1 out of range (expected an integer in [2, 3])");
+    expect_error(in, "/impacted_car",
+                 "value 1 out of range for \"impacted_car\" (expected an integer in [2, N], N = 3 cars in the consist)");
+    in.erase("impacted_car");
+    expect_error(in, "/impacted_car",
+                 "missing required field (expected an integer in [2, N], N = 3 cars in the consist)");
 }
 
 TEST(TrainInput, MissingRequiredFieldNamesTheCar) {
@@ -160,7 +165,11 @@ TEST(TrainInput, UnknownCarTypeAndTypos) {
 TEST(TrainInput, IntegrationControls) {
     json in = input();
     in["integration"] = {{"t_end_s", 0.0}};
-    expect_error(in, "/integration/t_end_s", "value 0 out of range (expected a number > 0)");
+    expect_error(in, "/integration/t_end_s",
+                 "value 0 out of range for \"integration.t_end_s\" (expected a number > integration.t_start_s = 0 s)");
+    in["integration"] = {{"t_start_s", 0.5}, {"t_end_s", 0.25}};
+    expect_error(in, "/integration/t_end_s",
+                 "value 0.25 out of range for \"integration.t_end_s\" (expected a number > integration.t_start_s = 0.5 s)");
     in["integration"] = {{"step_s", 0.0}};
     expect_error(in, "/integration/step_s", "value 0 out of range (expected a number > 0)");
 }
