@@ -6,14 +6,27 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/obstacle/importer.hpp"
+#include "models/obstacle/plugin.hpp"
 #include "sweep/error.hpp"
+#include "sweep/input.hpp"
+#include "sweep/parameter_builder.hpp"
 
 namespace sweep::obstacle {
 namespace {
+
+// The values of one READ, with the line each came from (a READ may span several records).
+template <class T>
+struct Values {
+    std::vector<T> values;
+    std::vector<std::size_t> lines;
+    const T& operator[](std::size_t i) const { return values[i]; }
+};
 
 class CardReader {
 public:
@@ -32,24 +45,31 @@ public:
         while (!t.empty() && t.back() == ' ') t.pop_back();
         return t;
     }
-    std::vector<int> integers(std::size_t n, const char* what) {
-        std::vector<int> out;
-        while (out.size() < n) {
+    Values<int> integers(std::size_t n, const char* what) {
+        Values<int> out;
+        while (out.values.size() < n) {
             const std::string& l = next(what);
-            for (std::size_t f = 0; f < 10 && out.size() < n; ++f) out.push_back(integer_field(l, f * 2, 2, what));
+            for (std::size_t f = 0; f < 10 && out.values.size() < n; ++f) {
+                out.values.push_back(integer_field(l, f * 2, 2, what));
+                out.lines.push_back(line_);
+            }
         }
         return out;
     }
-    std::vector<double> reals(std::size_t n, const char* what) {
-        std::vector<double> out;
-        while (out.size() < n) {
+    Values<double> reals(std::size_t n, const char* what) {
+        Values<double> out;
+        while (out.values.size() < n) {
             const std::string& l = next(what);
-            for (std::size_t f = 0; f < 10 && out.size() < n; ++f) out.push_back(real_field(l, f * 7, 7, what));
+            for (std::size_t f = 0; f < 10 && out.values.size() < n; ++f) {
+                out.values.push_back(real_field(l, f * 7, 7, what));
+                out.lines.push_back(line_);
+            }
         }
         return out;
     }
-    [[noreturn]] void fail(const std::string& message) const {
-        throw FileInputError(file_, "line " + std::to_string(line_), message);
+    [[noreturn]] void fail(const std::string& message) const { fail_at(line_, message); }
+    [[noreturn]] void fail_at(std::size_t line, const std::string& message) const {
+        throw FileInputError(file_, "line " + std::to_string(line), message);
     }
 
 private:
@@ -96,6 +116,31 @@ private:
     std::size_t line_ = 0;
 };
 
+// "(3)": a FORTRAN array index.
+std::string index_text(std::size_t i) {
+    std::string s(1, '(');
+    s += std::to_string(i);
+    s += ')';
+    return s;
+}
+
+// The range `sweep models obstacle` declares for `pattern` ("vehicle.supports[].radius_in"): an
+// imported file is held to the bounds a study is, at the line the value was read from.
+void check_range(const CardReader& r, const Values<double>& values, std::size_t i, const std::string& name,
+                 std::string_view pattern, const std::string& path) {
+    static const auto model = sweep::models::make_obstacle_model();
+    for (const auto& d : model->parameters()) {
+        if (d.path != pattern) continue;
+        const Range range = declare::range_of(d);
+        if (!range.contains(values[i])) {
+            r.fail_at(values.lines[i], name + " = " + format_number(values[i]) + " out of range for \"" + path +
+                                           "\" (expected a number " + range.describe() + " " + d.unit + ")");
+        }
+        return;
+    }
+    throw std::logic_error("obs78b-vehicle: no declaration " + std::string(pattern));
+}
+
 nlohmann::json flags(int first, int second, bool bogie) {
     if (bogie) return nlohmann::json::array({first != 0, second != 0});
     return first != 0;
@@ -118,8 +163,17 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
         r.fail("NSUSP = " + std::to_string(nsusp) + " (expected " + std::to_string(nunits + 1) + " for NUNITS = " +
                std::to_string(nunits) + ")");
     const std::size_t n = static_cast<std::size_t>(nsusp);
+    const bool trailer = nunits == 2;
+    // Each value is held to the range `sweep models obstacle` declares for it, at the line it was read
+    // from; the rules between values (profile order, support placement) are check()'s.
     const auto hitch = r.reals(2, "REFHT1, HTCHF2");
+    check_range(r, hitch, 0, "REFHT1", "vehicle.hitch_height_in", "vehicle.hitch_height_in");
+    if (trailer) check_range(r, hitch, 1, "HTCHF2", "vehicle.trailer.tongue_weight_lb", "vehicle.trailer.tongue_weight_lb");
     const auto sflag = r.integers(n, "SFLAG");
+    for (std::size_t i = 0; i < n; ++i) {
+        if (sflag[i] != 0 && sflag[i] != 1)
+            r.fail_at(sflag.lines[i], "SFLAG(" + std::to_string(i + 1) + ") = " + std::to_string(sflag[i]) + " (expected 0 or 1)");
+    }
     const auto ip = r.integers(2 * n, "IP");
     const auto ib = r.integers(2 * n, "IB");
     const auto effrad = r.reals(n, "EFFRAD");
@@ -128,12 +182,30 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
     const auto balmu = r.reals(n, "BALMU");
     const auto balmd = r.reals(n, "BALMD");
     const auto equilf = r.reals(n, "EQUILF");
+    for (std::size_t i = 0; i < n; ++i) {  // supports 1, 2: the prime mover's; 3: the trailer's
+        const std::string k = index_text(i + 1);
+        const std::string pattern = i < 2 ? "vehicle.supports[]" : "vehicle.trailer.support";
+        const std::string path = i < 2 ? "vehicle.supports[" + std::to_string(i) + "]" : pattern;
+        check_range(r, effrad, i, "EFFRAD" + k, pattern + ".radius_in", path + ".radius_in");
+        if (sflag[i] == 1) {
+            check_range(r, bwidth, i, "BWIDTH" + k, pattern + ".bogie.width_in", path + ".bogie.width_in");
+            check_range(r, balmu, i, "BALMU" + k, pattern + ".bogie.limit_up_deg", path + ".bogie.limit_up_deg");
+            check_range(r, balmd, i, "BALMD" + k, pattern + ".bogie.limit_down_deg", path + ".bogie.limit_down_deg");
+        }
+        check_range(r, equilf, i, "EQUILF" + k, pattern + ".load_lb", path + ".load_lb");
+    }
     const auto cgz = r.reals(2, "CGZ1, CGZ2");
+    check_range(r, cgz, 0, "CGZ1", "vehicle.cg_height_in", "vehicle.cg_height_in");
+    if (trailer) check_range(r, cgz, 1, "CGZ2", "vehicle.trailer.cg_height_in", "vehicle.trailer.cg_height_in");
     const auto dee = r.reals(4, "DEE1, ZEE1, DEE2, ZEE2");
+    check_range(r, dee, 1, "ZEE1", "vehicle.payload.z_in", "vehicle.payload.z_in");
+    if (trailer) check_range(r, dee, 3, "ZEE2", "vehicle.trailer.payload.z_in", "vehicle.trailer.payload.z_in");
     const auto deltw = r.reals(2, "DELTW1, DELTW2");
+    check_range(r, deltw, 0, "DELTW1", "vehicle.payload.weight_lb", "vehicle.payload.weight_lb");
+    if (trailer) check_range(r, deltw, 1, "DELTW2", "vehicle.trailer.payload.weight_lb", "vehicle.trailer.payload.weight_lb");
     const auto npts = r.integers(2, "NPTSC1, NPTSC2");
     if (npts[0] < 1 || npts[0] > 15) r.fail("NPTSC1 = " + std::to_string(npts[0]) + " (expected 1 to 15)");
-    if (nunits == 2 && (npts[1] < 1 || npts[1] > 15)) r.fail("NPTSC2 = " + std::to_string(npts[1]) + " (expected 1 to 15)");
+    if (trailer && (npts[1] < 1 || npts[1] > 15)) r.fail("NPTSC2 = " + std::to_string(npts[1]) + " (expected 1 to 15)");
     auto profile = [&](int count, const char* what) {
         const auto xy = r.reals(2 * static_cast<std::size_t>(count), what);
         json points = json::array();
@@ -149,7 +221,6 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
         json s = {{"name", name}, {"x_in", ell[i]}, {"radius_in", effrad[i]}, {"load_lb", equilf[i]},
                   {"powered", flags(ip[2 * i], ip[2 * i + 1], bogie)}, {"braked", flags(ib[2 * i], ib[2 * i + 1], bogie)}};
         if (bogie) s["bogie"] = {{"width_in", bwidth[i]}, {"limit_up_deg", balmu[i]}, {"limit_down_deg", balmd[i]}};
-        else if (sflag[i] != 0) r.fail("SFLAG(" + std::to_string(i + 1) + ") = " + std::to_string(sflag[i]) + " (expected 0 or 1)");
         return s;
     };
     v["type"] = nveh == 0 ? "tracked" : "wheeled";
@@ -167,6 +238,11 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
     if (nveh == 0) {  // TEXT Table III.A.1 line 19 (the READ statement is lost in the OCR)
         const auto sf = r.integers(6, "SFLAG, IP, IB of supports 4 and 5");
         const auto sp = r.reals(6, "ELL, ZS, EFFRAD of supports 4 and 5");
+        for (std::size_t k = 0; k < 2; ++k) {
+            const std::string j = index_text(k + 4), path = "vehicle.spridlers[" + std::to_string(k) + "]";
+            check_range(r, sp, 3 * k + 1, "ZS" + j, "vehicle.spridlers[].z_in", path + ".z_in");
+            check_range(r, sp, 3 * k + 2, "EFFRAD" + j, "vehicle.spridlers[].radius_in", path + ".radius_in");
+        }
         v["spridlers"] = json::array();
         for (int k = 0; k < 2; ++k)
             v["spridlers"].push_back({{"name", k == 0 ? "front sprocket/idler" : "rear sprocket/idler"},
