@@ -5,9 +5,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
+#include "models/dymol/declarations.hpp"
 #include "models/dymol/params.hpp"
 #include "sweep/error.hpp"
+#include "sweep/input.hpp"
+#include "sweep/parameter_builder.hpp"
 
 namespace sweep::models::dymol {
 namespace {
@@ -75,8 +80,10 @@ public:
                              what_ + ", columns " + std::to_string(first_col) + "-" + std::to_string(first_col + width - 1) +
                                  " (" + name + "): expected " + expected + ", got \"" + trim(field(first_col, width)) + "\"");
     }
-    [[noreturn]] void fail(const std::string& message) const {
-        throw FileInputError(file_, "line " + std::to_string(next_), message);
+    [[noreturn]] void fail(const std::string& message) const { fail_at(next_, message); }
+    // About a card read earlier (its line() then).
+    [[noreturn]] void fail_at(std::size_t line, const std::string& message) const {
+        throw FileInputError(file_, "line " + std::to_string(line), message);
     }
 
 private:
@@ -112,12 +119,36 @@ std::string number_text(double v) {
     return out.str();
 }
 
+// A value read from the card at `line`, held to the range `sweep models dymol` declares for `path`:
+// "AXWTR(1) = -5200 out of range for "vehicle.front.right.static_load_lb" (expected a number > 0 lb)".
+void check_range(const CardReader& r, std::size_t line, const std::string& name, double value, const std::string& path) {
+    for (const auto& d : parameter_declarations()) {
+        if (d.path != path) continue;
+        const Range range = declare::range_of(d);
+        if (!range.contains(value)) {
+            r.fail_at(line, name + " = " + number_text(value) + " out of range for \"" + path + "\" (expected a number " +
+                                range.describe() + (d.unit == "1" ? "" : " " + d.unit) + ")");
+        }
+        return;
+    }
+    throw std::logic_error("dymol-deck: no declaration " + path);
+}
+
+// Both values of the axle-pair card just read: NAME(1) is the front axle's, NAME(2) the rear's;
+// `pattern` names the parameter with "{axle}" for front or rear.
+void check_pair(const CardReader& r, const std::string& name, std::pair<double, double> values, const std::string& pattern) {
+    const auto at = pattern.find("{axle}");
+    check_range(r, r.line(), name + "(1)", values.first, pattern.substr(0, at) + "front" + pattern.substr(at + 6));
+    check_range(r, r.line(), name + "(2)", values.second, pattern.substr(0, at) + "rear" + pattern.substr(at + 6));
+}
+
 DeckCase read_case(CardReader& r) {
     DeckCase c;
     auto note = [&](const std::string& s) { c.notes.push_back(s); };
     const std::size_t first_line = r.line() + 1;
     // Card 1: BMPWDT (dead), NREC, DSPACE, NLCROS, NRCRDI, NRCRDF
     r.card("card 1");
+    const std::size_t card1_line = r.line();  // DSPACE and NREC are checked after the crossing cards
     const double card1_bump_width = r.real(1, 10, 2, "BMPWDT");
     long long nrec = r.integer(11, 10, "NREC");
     const double dspace = r.real(21, 10, 2, "DSPACE");
@@ -129,8 +160,14 @@ DeckCase read_case(CardReader& r) {
         const char* names1[] = {"A1", "A2", "B1", "B2", "C1", "C2", "D1", "D2"};
         double v1[8];
         for (int i = 0; i < 8; ++i) v1[i] = r.real(1 + 10 * i, 10, 2, names1[i]);
+        const char* keys1[] = {"approach_length_in", "departure_length_in", "ramp_length_in", "exit_ramp_length_in",
+                               "gap_width_in",       "exit_gap_width_in",   "flangeway_width_in", "exit_flangeway_width_in"};
+        for (int i = 0; i < 8; ++i) check_range(r, r.line(), names1[i], v1[i], std::string("crossing.") + keys1[i]);
         r.card("card 2 (ii)");
         const double t1 = r.real(1, 10, 2, "T1"), t2 = r.real(11, 10, 2, "T2"), ee = r.real(21, 10, 2, "EE");
+        check_range(r, r.line(), "T1", t1, "crossing.rail_top_width_in");
+        check_range(r, r.line(), "T2", t2, "crossing.exit_rail_top_width_in");
+        check_range(r, r.line(), "EE", ee, "crossing.middle_length_in");
         r.card("card 3");
         const char* names3[] = {"SM1", "SM2", "BH1", "BH2", "CH1", "CH2", "TH1", "TH2", "DH1", "DH2"};
         double v3[10];
@@ -148,14 +185,15 @@ DeckCase read_case(CardReader& r) {
                     {"exit_flangeway_depth_in", v3[9]}};
         // Main program: X = sum of all lengths; NREC = X/XDIST + 1 with XDIST = 750*DSPACE.
         const double x = v1[0] + v1[1] + v1[2] + v1[3] + t1 + t2 + v1[4] + v1[5] + v1[6] + v1[7] + ee;
-        if (!(dspace > 0.0)) r.fail("card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
+        if (!(dspace > 0.0)) r.fail_at(card1_line, "card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
         nrec = static_cast<long long>(x / (dspace * static_cast<double>(units::points_per_record))) + 1;
     }
     if (nrec == 0) {
-        r.fail("card 1: NREC = 0 selects a natural profile on tape 10, which is not part of the card deck; "
+        r.fail_at(card1_line, "card 1: NREC = 0 selects a natural profile on tape 10, which is not part of the card deck; "
                "convert it to CSV or HDF5 and give profile.measured.file");
     }
-    if (nrec < 0) r.fail("card 1: NREC < 0 re-reads a profile tape left by an earlier run; not supported");
+    if (nrec < 0) r.fail_at(card1_line, "card 1: NREC < 0 re-reads a profile tape left by an earlier run; not supported");
+    check_range(r, card1_line, "DSPACE", dspace, "profile.spacing_in");
     // READIN: cards 4-28
     r.card("card 4");
     const long long naxl = r.integer(1, 10, "NAXL");
@@ -167,29 +205,50 @@ DeckCase read_case(CardReader& r) {
     r.card("card 7");
     const double clotol = r.real(1, 10, 3, "CLOTOL");
     const double tlim = r.real(11, 10, 3, "TLIM");
+    check_range(r, r.line(), "CLOTOL", clotol, "solver.tolerance");
+    check_range(r, r.line(), "TLIM", tlim, "time_limit_s");
     r.card("card 8");
     const double x12 = r.real(1, 10, 3, "X1(2)");
     const double wheelbase = std::abs(x12);
+    check_range(r, r.line(), "|X1(2)|", wheelbase, "vehicle.wheelbase_in");
     note("card 8 X1(2) = " + number_text(x12) + " in read as a wheelbase of " + number_text(wheelbase) +
          " in with the rear axle trailing the front (the listing's sign convention, notes item 7)");
     const auto [w1, w2] = pair_card(r, "card 9", "W(J)");
+    check_pair(r, "W", {w1, w2}, "vehicle.{axle}.track_width_in");
     const auto [axawt1, axawt2] = pair_card(r, "card 10", "AXAWT(J)");
+    check_pair(r, "AXAWT", {axawt1, axawt2}, "vehicle.{axle}.assembly_weight_lb");
     const auto [skr1, skr2] = pair_card(r, "card 11", "SKR(J)");
+    check_pair(r, "SKR", {skr1, skr2}, "vehicle.{axle}.right.suspension_stiffness_lb_per_in");
     const auto [skl1, skl2] = pair_card(r, "card 12", "SKL(J)");
+    check_pair(r, "SKL", {skl1, skl2}, "vehicle.{axle}.left.suspension_stiffness_lb_per_in");
     const auto [csr1, csr2] = pair_card(r, "card 13", "CSR(J)");
+    check_pair(r, "CSR", {csr1, csr2}, "vehicle.{axle}.right.suspension_damping_lb_s_per_in");
     const auto [csl1, csl2] = pair_card(r, "card 14", "CSL(J)");
+    check_pair(r, "CSL", {csl1, csl2}, "vehicle.{axle}.left.suspension_damping_lb_s_per_in");
     const auto [tkr1, tkr2] = pair_card(r, "card 15", "TKR(J)");
+    check_pair(r, "TKR", {tkr1, tkr2}, "vehicle.{axle}.right.tire_stiffness_lb_per_in");
     const auto [tkl1, tkl2] = pair_card(r, "card 16", "TKL(J)");
+    check_pair(r, "TKL", {tkl1, tkl2}, "vehicle.{axle}.left.tire_stiffness_lb_per_in");
     const auto [ctr1, ctr2] = pair_card(r, "card 17", "CTR(J)");
+    check_pair(r, "CTR", {ctr1, ctr2}, "vehicle.{axle}.right.tire_damping_lb_s_per_in");
     const auto [ctl1, ctl2] = pair_card(r, "card 18", "CTL(J)");
+    check_pair(r, "CTL", {ctl1, ctl2}, "vehicle.{axle}.left.tire_damping_lb_s_per_in");
     const auto [wr1, wr2] = pair_card(r, "card 19", "AXWTR(J)");
+    check_pair(r, "AXWTR", {wr1, wr2}, "vehicle.{axle}.right.static_load_lb");
     const auto [wl1, wl2] = pair_card(r, "card 20", "AXWTL(J)");
+    check_pair(r, "AXWTL", {wl1, wl2}, "vehicle.{axle}.left.static_load_lb");
     const auto [pkr1, pkr2] = pair_card(r, "card 21", "PKR(J)");
+    check_pair(r, "PKR", {pkr1, pkr2}, "pavement.{axle}.right.stiffness_lb_per_in");
     const auto [pkl1, pkl2] = pair_card(r, "card 22", "PKL(J)");
+    check_pair(r, "PKL", {pkl1, pkl2}, "pavement.{axle}.left.stiffness_lb_per_in");
     const auto [cpr1, cpr2] = pair_card(r, "card 23", "CPR(J)");
+    check_pair(r, "CPR", {cpr1, cpr2}, "pavement.{axle}.right.damping_lb_s_per_in");
     const auto [cpl1, cpl2] = pair_card(r, "card 24", "CPL(J)");
+    check_pair(r, "CPL", {cpl1, cpl2}, "pavement.{axle}.left.damping_lb_s_per_in");
     const auto [pvr1, pvr2] = pair_card(r, "card 25", "PVWTR(J)");
+    check_pair(r, "PVWTR", {pvr1, pvr2}, "pavement.{axle}.right.vibrating_weight_lb");
     const auto [pvl1, pvl2] = pair_card(r, "card 26", "PVWTL(J)");
+    check_pair(r, "PVWTL", {pvl1, pvl2}, "pavement.{axle}.left.vibrating_weight_lb");
     const std::string title = trim(r.card("card 27").substr(0, 64));
     const std::string vehicle_class = trim(r.card("card 28").substr(0, 32));
     // Card 29: SPEED, STRBMP, BMPHT, BMPWDT, BMPSPA, NPTTS (5G10.2, I10)
@@ -199,6 +258,7 @@ DeckCase read_case(CardReader& r) {
     const double bmpht = r.real(21, 10, 2, "BMPHT");
     const double bmpwdt = r.real(31, 10, 2, "BMPWDT");
     const double bmpspa = r.real(41, 10, 2, "BMPSPA");
+    check_range(r, r.line(), "SPEED", speed, "speed_mph");
 
     json in;
     in["title"] = title;
@@ -214,6 +274,8 @@ DeckCase read_case(CardReader& r) {
     if (!crossing.is_null()) in["crossing"] = crossing;
     // FBUMP is active when STRBMP > 0, BMPWDT != 0 and NMBMPS != 0; NMBMPS is forced to 4 (NREC != 0).
     if (strbmp > 0.0 && bmpwdt != 0.0) {
+        check_range(r, r.line(), "BMPWDT", bmpwdt, "bumps.width_in");
+        check_range(r, r.line(), "BMPSPA", bmpspa, "bumps.spacing_in");
         in["bumps"] = {{"start_in", strbmp}, {"height_in", bmpht}, {"width_in", bmpwdt}, {"spacing_in", bmpspa}, {"count", 4}};
         note("card 29 bumps: NMBMPS forced to 4 as the main program does whenever NREC != 0");
     }
