@@ -54,13 +54,15 @@ Clearance clear(const Vehicle& v, const Geometry& g, const State& s) {
     const std::size_t n1 = v.bottom1.size(), n2 = v.bottom2.size();
     Points xv1(n1), zv1(n1), xv2(n2), zv2(n2);
     for (std::size_t i = 0; i < n1; ++i) {
-        xv1[i] = xh + v.bottom1[i].r * std::cos(s.pitch[0] + v.bottom1[i].angle);
-        zv1[i] = zh + v.bottom1[i].r * std::sin(s.pitch[0] + v.bottom1[i].angle);
+        const double angle = s.pitch[0] + v.bottom1[i].angle;  // one argument: cos and sin as one sincos
+        xv1[i] = xh + v.bottom1[i].r * std::cos(angle);
+        zv1[i] = zh + v.bottom1[i].r * std::sin(angle);
     }
     const bool two_units = v.unit_count == 2 && n2 > 0;
     for (std::size_t i = 0; i < n2; ++i) {
-        xv2[i] = xh + v.bottom2[i].r * std::cos(s.pitch[1] + v.bottom2[i].angle);
-        zv2[i] = zh + v.bottom2[i].r * std::sin(s.pitch[1] + v.bottom2[i].angle);
+        const double angle = s.pitch[1] + v.bottom2[i].angle;
+        xv2[i] = xh + v.bottom2[i].r * std::cos(angle);
+        zv2[i] = zh + v.bottom2[i].r * std::sin(angle);
     }
 
     // (a) the vehicle above each obstacle breakpoint

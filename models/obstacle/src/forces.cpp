@@ -22,15 +22,20 @@ ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double
     f.rolling_resistance = crr;
     f.nw = s.nw;
     for (int i = 0; i < v.support_count; ++i) {
-        for (int j = 0; j < 2; ++j) {
-            f.slope[i][j] = s.slope[i][j];
-            f.sin_slope[i][j] = std::sin(s.slope[i][j]);
-            f.cos_slope[i][j] = std::cos(s.slope[i][j]);
-        }
+        const BogieState nw = s.nw[i];
+        const bool single = !v.bogie[i] || nw == BogieState::spridler;  // NFORCE's SINGLE branch
+        for (int j = 0; j < 2; ++j) f.slope[i][j] = s.slope[i][j];
         const double pitch = s.pitch[i == trailer_axle ? 1 : 0];
         f.beam_to_horizontal[i] = s.beam[i] + pitch;  // BETAP = BETA + THETA (U12: trailer uses THETA(2))
-        f.sin_beam[i] = std::sin(f.beam_to_horizontal[i]);
-        f.cos_beam[i] = std::cos(f.beam_to_horizontal[i]);
+        // The sines and cosines where they are read (the others stay 0): SINA of every loaded wheel
+        // (FORCES' starting CTF), COSA of a single wheel, SINB/COSB of a bogie beam (NFORCE).
+        if (single || nw != BogieState::rear_only) f.sin_slope[i][0] = std::sin(s.slope[i][0]);
+        if (single) f.cos_slope[i][0] = std::cos(s.slope[i][0]);
+        if (v.bogie[i] && nw != BogieState::front_only) f.sin_slope[i][1] = std::sin(s.slope[i][1]);
+        if (!single) {
+            f.sin_beam[i] = std::sin(f.beam_to_horizontal[i]);
+            f.cos_beam[i] = std::cos(f.beam_to_horizontal[i]);
+        }
         f.x_arm[i] = s.x_support[i] - s.x_hitch;
         f.z_arm[i] = s.z_support[i] - s.z_hitch;
     }
