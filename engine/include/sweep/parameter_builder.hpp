@@ -12,7 +12,10 @@
 // to a ParameterDecl wherever one is expected.
 #pragma once
 
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,8 +71,10 @@ inline ParameterBuilder array(std::string path) { return {std::move(path), Value
 // Any JSON value: a container the model's check() validates, or a value of more than one type.
 inline ParameterBuilder any(std::string path) { return {std::move(path), ValueType::any, ""}; }
 
-// The bounds of a declaration as a Range, for checks outside the engine's validator (an importer
-// holding a legacy file's values to what the model declares).
+// For checks outside the engine's validator: an importer holding a legacy file's values to the
+// ranges the model declares.
+
+// The bounds of a declaration as a Range.
 inline Range range_of(const ParameterDecl& d) {
     Range r;
     r.min = d.minimum;
@@ -77,6 +82,31 @@ inline Range range_of(const ParameterDecl& d) {
     r.min_exclusive = d.minimum_exclusive;
     r.max_exclusive = d.maximum_exclusive;
     return r;
+}
+
+// The declaration of `path` ("vehicle.supports[].radius_in"); a missing one is a programming error.
+inline const ParameterDecl& declaration(const std::vector<ParameterDecl>& decls, std::string_view path) {
+    for (const auto& d : decls) {
+        if (d.path == path) return d;
+    }
+    throw std::logic_error("no parameter declaration \"" + std::string(path) + "\"");
+}
+
+// Why `value`, read as `name` (the legacy field, "EFFRAD(2)") into `where` (the parameter,
+// "vehicle.supports[1].radius_in"), is outside the declared range, in the validator's words:
+//   EFFRAD(2) = -14 out of range for "vehicle.supports[1].radius_in" (expected a number > 0 in)
+// Nothing when it is inside.
+inline std::optional<std::string> out_of_range(const ParameterDecl& decl, double value, std::string_view name,
+                                               std::string_view where) {
+    const Range range = range_of(decl);
+    if (range.contains(value)) return std::nullopt;
+    std::string message(name);
+    message += " = " + format_number(value) + " out of range for \"";
+    message += where;
+    message += "\" (expected a number " + range.describe();
+    if (!decl.unit.empty() && decl.unit != "1") message += " " + decl.unit;
+    message += ")";
+    return message;
 }
 
 }  // namespace sweep::declare

@@ -5,13 +5,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
-#include <string_view>
 
 #include "models/dymol/declarations.hpp"
 #include "models/dymol/params.hpp"
 #include "sweep/error.hpp"
-#include "sweep/input.hpp"
 #include "sweep/parameter_builder.hpp"
 
 namespace sweep::models::dymol {
@@ -119,19 +116,10 @@ std::string number_text(double v) {
     return out.str();
 }
 
-// A value read from the card at `line`, held to the range `sweep models dymol` declares for `path`:
-// "AXWTR(1) = -5200 out of range for "vehicle.front.right.static_load_lb" (expected a number > 0 lb)".
+// A value read from the card at `line`, held to the range `sweep models dymol` declares for `path`.
 void check_range(const CardReader& r, std::size_t line, const std::string& name, double value, const std::string& path) {
-    for (const auto& d : parameter_declarations()) {
-        if (d.path != path) continue;
-        const Range range = declare::range_of(d);
-        if (!range.contains(value)) {
-            r.fail_at(line, name + " = " + number_text(value) + " out of range for \"" + path + "\" (expected a number " +
-                                range.describe() + (d.unit == "1" ? "" : " " + d.unit) + ")");
-        }
-        return;
-    }
-    throw std::logic_error("dymol-deck: no declaration " + path);
+    if (auto why = declare::out_of_range(declare::declaration(parameter_declarations(), path), value, name, path))
+        r.fail_at(line, *why);
 }
 
 // Both values of the axle-pair card just read: NAME(1) is the front axle's, NAME(2) the rear's;

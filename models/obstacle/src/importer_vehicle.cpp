@@ -6,7 +6,6 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,7 +13,6 @@
 #include "models/obstacle/importer.hpp"
 #include "models/obstacle/plugin.hpp"
 #include "sweep/error.hpp"
-#include "sweep/input.hpp"
 #include "sweep/parameter_builder.hpp"
 
 namespace sweep::obstacle {
@@ -129,16 +127,8 @@ std::string index_text(std::size_t i) {
 void check_range(const CardReader& r, const Values<double>& values, std::size_t i, const std::string& name,
                  std::string_view pattern, const std::string& path) {
     static const auto model = sweep::models::make_obstacle_model();
-    for (const auto& d : model->parameters()) {
-        if (d.path != pattern) continue;
-        const Range range = declare::range_of(d);
-        if (!range.contains(values[i])) {
-            r.fail_at(values.lines[i], name + " = " + format_number(values[i]) + " out of range for \"" + path +
-                                           "\" (expected a number " + range.describe() + " " + d.unit + ")");
-        }
-        return;
-    }
-    throw std::logic_error("obs78b-vehicle: no declaration " + std::string(pattern));
+    if (auto why = declare::out_of_range(declare::declaration(model->parameters(), pattern), values[i], name, path))
+        r.fail_at(values.lines[i], *why);
 }
 
 nlohmann::json flags(int first, int second, bool bogie) {

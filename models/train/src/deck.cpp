@@ -7,8 +7,6 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <stdexcept>
-#include <string_view>
 
 #include "models/train/car_fields.hpp"
 #include "models/train/declarations.hpp"
@@ -111,21 +109,12 @@ double read_f10(const std::string& card, std::size_t k, const CardReader& reader
     return value;
 }
 
-// A value out of `range`, on the card just read: "W(3) = -85.5 out of range for "consist[2].weight_kips"
-// (expected a number > 0 kips)".
-void check_range(const CardReader& reader, const std::string& name, double value, const Range& range,
-                 const std::string& path, std::string_view unit) {
-    if (range.contains(value)) return;
-    reader.fail(name + " = " + format_number(value) + " out of range for \"" + path + "\" (expected a number " +
-                range.describe() + (unit.empty() || unit == "1" ? "" : " " + std::string(unit)) + ")");
-}
-
-// The range the model declares for `path` (`sweep models train`).
-Range declared_range(std::string_view path) {
-    for (const auto& d : train_parameters()) {
-        if (d.path == path) return declare::range_of(d);
-    }
-    throw std::logic_error("train-deck: no declaration " + std::string(path));
+// A value held to the range `sweep models train` declares for `pattern` ("consist[].weight_kips"),
+// on the card just read: "W(3) = -85.5 out of range for "consist[2].weight_kips" (expected ...)".
+void check_range(const CardReader& reader, const std::string& name, double value, const std::string& pattern,
+                 const std::string& path) {
+    if (auto why = declare::out_of_range(declare::declaration(train_parameters(), pattern), value, name, path))
+        reader.fail(*why);
 }
 
 std::vector<std::string> array_names(int ijk) {
@@ -164,14 +153,14 @@ Deck parse_deck(std::istream& in, const std::string& file) {
     const char* real_names[] = {"SPEED", "PRMT(1)", "PRMT(2)", "PRMT(3)", "PRMT(4)", "ST1", "ST2"};
     for (std::size_t k = 0; k < 7; ++k) *reals[k] = read_f10(card2, k, reader, real_names[k]);
     // Every value is held to the range the model declares for it, on the card it was read from.
-    check_range(reader, "SPEED", deck.speed_mph, declared_range("impact_speed_mph"), "impact_speed_mph", "mph");
+    check_range(reader, "SPEED", deck.speed_mph, "impact_speed_mph", "impact_speed_mph");
     if (!(deck.prmt[1] > deck.prmt[0])) {
         reader.fail("PRMT(2) = " + format_number(deck.prmt[1]) + " out of range for \"integration.t_end_s\" (expected a "
                     "number > PRMT(1) = " + format_number(deck.prmt[0]) + " s)");
     }
-    check_range(reader, "PRMT(3)", deck.prmt[2], declared_range("integration.step_s"), "integration.step_s", "s");
-    check_range(reader, "PRMT(4)", deck.prmt[3], declared_range("integration.accuracy"), "integration.accuracy", "1");
-    check_range(reader, "ST1", deck.st1, declared_range("integration.print_step_s"), "integration.print_step_s", "s");
+    check_range(reader, "PRMT(3)", deck.prmt[2], "integration.step_s", "integration.step_s");
+    check_range(reader, "PRMT(4)", deck.prmt[3], "integration.accuracy", "integration.accuracy");
+    check_range(reader, "ST1", deck.st1, "integration.print_step_s", "integration.print_step_s");
 
     deck.names = array_names(deck.ijk);
     const TruckFriction friction = deck.it == 2 ? TruckFriction::viscous : TruckFriction::coulomb;
@@ -188,8 +177,8 @@ Deck parse_deck(std::istream& in, const std::string& file) {
             for (std::size_t k = 0; k < 8 && values.size() < nc; ++k) {
                 const std::string car = std::to_string(values.size() + 1);
                 values.push_back(read_f10(card, k, reader, name + "(" + car + ")"));
-                check_range(reader, name + "(" + car + ")", values.back(), field->range,
-                            "consist[" + std::to_string(values.size() - 1) + "]." + std::string(field->key), field->unit);
+                check_range(reader, name + "(" + car + ")", values.back(), "consist[]." + std::string(field->key),
+                            "consist[" + std::to_string(values.size() - 1) + "]." + std::string(field->key));
             }
         }
         deck.arrays.push_back(std::move(values));
