@@ -60,7 +60,7 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
         int operator()(const SmallVector& x, SmallVector& f) {
             ++best.calls;
             residual(x, f);
-            const double ssq = f.squaredNorm();
+            const double ssq = small_kernels::squared_norm(f.data(), f.size());  // f.squaredNorm()
             if (!std::isfinite(ssq)) {
                 non_finite = true;
                 f.setConstant(1e30);  // keep the solver away from this point
@@ -103,7 +103,7 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
             for (Eigen::Index j = 0; j < x.size(); ++j) {
                 xp[j] = x[j] + settings.dstep;
                 if ((*this)(xp, f1) < 0) return -1;
-                jac.col(j) = (f1 - f0) / settings.dstep;
+                for (Eigen::Index i = 0; i < x.size(); ++i) jac(i, j) = (f1[i] - f0[i]) / settings.dstep;
                 xp[j] = x[j];
             }
             return 0;

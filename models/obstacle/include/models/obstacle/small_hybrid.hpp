@@ -36,18 +36,15 @@ template <int N = Eigen::Dynamic>
 inline double stable_norm(const double* v, Eigen::Index runtime_n) {
     const Eigen::Index n = size_or<N>(runtime_n);
     if (n == 1) return std::abs(v[0]);
-    double e[small_max];
-    double max_abs = 0.;
-    bool nan = false;
+    if (n == 0) return 0.;
+    double max_abs = 0., abs_sum = 0.;  // abs_sum: NaN exactly when an entry is NaN (all terms >= 0)
     for (Eigen::Index i = 0; i < n; ++i) {
-        e[i] = v[i];
-        const double a = std::abs(e[i]);
-        if (a != a) nan = true;
-        else if (a > max_abs) max_abs = a;
+        const double a = std::abs(v[i]);
+        abs_sum += a;
+        max_abs = a > max_abs ? a : max_abs;
     }
     double scale = 0., inv_scale = 1., ssq = 0.;
-    if (n == 0) return 0.;
-    if (nan) max_abs = std::numeric_limits<double>::quiet_NaN();
+    if (abs_sum != abs_sum) max_abs = std::numeric_limits<double>::quiet_NaN();
     if (max_abs > scale) {
         const double tmp = 1. / max_abs;
         if (tmp > Eigen::NumTraits<double>::highest()) {
@@ -64,8 +61,9 @@ inline double stable_norm(const double* v, Eigen::Index runtime_n) {
         scale = max_abs;
     }
     if (scale > 0.) {
+        double e[small_max];
         for (Eigen::Index i = 0; i < n; ++i) {
-            const double t = e[i] * inv_scale;
+            const double t = v[i] * inv_scale;
             e[i] = t * t;
         }
         const Eigen::Index pairs = n / 2 * 2, quads = n / 4 * 4;
