@@ -94,9 +94,10 @@ inline double stable_norm(const SmallVector& v) {
 }
 
 // hybrj's dogleg (diag = 1). Eigen's row(j).tail().dot() over a row of the column-major R has no
-// packet access: a plain sum from the first product.
+// packet access: a plain sum from the first product. Returns |x| when x is the Gauss-Newton step
+// (computed here; the caller's |-x| has the same bits), else -1.
 template <int N = Eigen::Dynamic>
-inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delta, SmallVector& x) {
+inline double dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delta, SmallVector& x) {
     using Index = Eigen::Index;
     Index i, j;
     double sum, temp, alpha, bnorm, gnorm, qnorm, sgnorm;
@@ -118,7 +119,7 @@ inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delt
         }
     }
     qnorm = stable_norm<N>(x);
-    if (qnorm <= delta) return;
+    if (qnorm <= delta) return qnorm;
     for (i = 0; i < n; ++i) wa1[i] = 0.;
     for (j = 0; j < n; ++j)
         for (i = j; i < n; ++i) wa1[i] += qrfac(j, i) * qtb[j];
@@ -145,6 +146,7 @@ inline void dogleg(const SmallMatrix& qrfac, const SmallVector& qtb, double delt
 algo_end:
     temp = (1. - alpha) * (std::min)(sgnorm, delta);
     for (i = 0; i < n; ++i) x[i] = temp * wa1[i] + alpha * x[i];
+    return -1.;
 }
 
 template <int N = Eigen::Dynamic>
@@ -267,12 +269,12 @@ public:
         small_kernels::householder_q<N>(R, tau_, fjac);
         small_kernels::transpose_times<N>(fjac, fvec, qtf);
         for (;;) {
-            small_detail::dogleg<N>(R, qtf, delta_, wa1_);
+            const double gauss_newton_norm = small_detail::dogleg<N>(R, qtf, delta_, wa1_);
             for (Eigen::Index i = 0; i < n_; ++i) {
                 wa1_[i] = -wa1_[i];
                 wa2_[i] = x[i] + wa1_[i];
             }
-            const double pnorm = small_detail::stable_norm<N>(wa1_);
+            const double pnorm = gauss_newton_norm >= 0. ? gauss_newton_norm : small_detail::stable_norm<N>(wa1_);
             if (iter == 1) delta_ = (std::min)(delta_, pnorm);
             if (functor_(wa2_, wa4_) < 0) return UserAsked;
             ++nfev;
