@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The engine through its CLI: a 3 x 8 x 3 grid into HDF5, determinism across threads, failure
 capture, series, export, info, plan of a 10^7-run grid, interruption."""
+import glob
 import json
 import os
 import resource
@@ -242,15 +243,18 @@ class GridStudy(TempDirTest):
         # 10^7 runs materialised would cost >= 80 MB (one double each); the lazy plan costs what a
         # 2-run plan costs, give or take the 1200 axis values
         self.assertLess(big_rss_kib - small_rss_kib, 8 * 1024, "peak RSS difference in KiB")
-        # a sanity bound only (the figure itself is measured by scripts/bench)
-        self.assertLess(elapsed, 5.0)
+        # (the planning time itself is a benchmark figure: scripts/bench, never a timed test)
 
     def test_interrupt_keeps_the_journal_and_resume_completes(self):
         study = self.write_study("slow.json", {"model": "oscillator", "base": {"sleep_s": 0.1},
                                                "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.1, "num": 20}}]})
         out = self.path("slow.h5")
         process = subprocess.Popen([TESTBIN, "run", study, "-o", out, "-j", "1", "-q"], stderr=subprocess.PIPE, text=True)
-        time.sleep(0.8)
+        # interrupt once a batch of runs is in the journal (a fixed sleep raced a slow start-up
+        # under the sanitizers, before the signal handler was installed)
+        deadline = time.monotonic() + 60
+        while not glob.glob(out + ".partial/batch-*.h5") and time.monotonic() < deadline:
+            time.sleep(0.05)
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
         self.assertEqual(process.returncode, 3, stderr)

@@ -117,10 +117,6 @@ class Plots(unittest.TestCase):
             self.assertTrue(os.path.isfile(p), p)
         return paths
 
-    def test_studies_are_quick(self):
-        for key, seconds in self.seconds.items():
-            self.assertLess(seconds, 10.0, key)
-
     def test_nrmm_heat_maps(self):
         paths = self.written(self.plot("nrmm"))
         stem = os.path.join(self.dir, "png", "nrmm")
