@@ -21,6 +21,11 @@ ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double
     f.vehicle = &v;
     f.rolling_resistance = crr;
     f.nw = s.nw;
+    for (int i = 0; i < support_slots; ++i)
+        for (int j = 0; j < 2; ++j) {
+            f.drive_factor[i][j] = v.powered[i][j] ? 1.0 : 0.0;
+            f.brake_factor[i][j] = v.braked[i][j] ? 1.0 : 0.0;
+        }
     for (int i = 0; i < v.support_count; ++i) {
         const BogieState nw = s.nw[i];
         const bool single = !v.bogie[i] || nw == BogieState::spridler;  // NFORCE's SINGLE branch
@@ -50,13 +55,15 @@ std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& 
     const Vehicle& v = *f.vehicle;
     // CALFUN
     const double ctfr = xn[0];
+    // TEXT Sec. II.F.2.a: CTF = CTFR on the powered wheels when driving, on the braked ones when
+    // braking, else 0 (POWERR = BRAKER = 1, U7)
+    const PerWheel<double>& factor = ctfr >= 0.0 ? f.drive_factor : f.brake_factor;
     PerWheel<double> fn{}, ctf{};
     const double fhx = xn[4], fhz = xn[5];
     for (int i = 0; i < 3; ++i) {
         fn[i][0] = xn[1 + i];
         fn[i][1] = 1.0;  // irrelevant: overwritten or multiplied by CTF = 0
-        for (int j = 0; j < 2; ++j)  // TEXT Sec. II.F.2.a; POWERR = BRAKER = 1 (U7)
-            ctf[i][j] = ctfr >= 0.0 ? ctfr * (v.powered[i][j] ? 1.0 : 0.0) : ctfr * (v.braked[i][j] ? 1.0 : 0.0);
+        for (int j = 0; j < 2; ++j) ctf[i][j] = ctfr * factor[i][j];
     }
     // NFORCE
     std::array<SupportForce, 3> p{};
@@ -164,9 +171,15 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
     scale[0] = 1.0;
     SmallVector x0(neq);
     x0[0] = xn[0];
+    double exponent_before = std::nan(""), scale_before = 1.0;  // the loads usually share a power of ten
     for (int l = 1; l < neq; ++l) {
         if (xn[l] > -0.01 && xn[l] < 0.01) xn[l] = 0.01;
-        scale[l] = std::pow(10.0, std::trunc(std::log10(std::fabs(xn[l]))));  // IFIX truncates toward 0
+        const double exponent = std::trunc(std::log10(std::fabs(xn[l])));  // IFIX truncates toward 0
+        if (!(exponent == exponent_before)) {  // (10^-0 = 10^0 exactly: -0 may stand for 0)
+            scale_before = std::pow(10.0, exponent);
+            exponent_before = exponent;
+        }
+        scale[l] = scale_before;
         x0[l] = xn[l] / scale[l];
     }
     auto unscale = [&](const SmallVector& x) {

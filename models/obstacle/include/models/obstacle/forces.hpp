@@ -24,6 +24,7 @@ struct ForceSetup {
     const Vehicle* vehicle = nullptr;
     std::array<double, support_slots> rolling_resistance{};  // CRR per support (both wheels)
     std::array<BogieState, support_slots> nw{};
+    PerWheel<double> drive_factor{}, brake_factor{};  // 1 for a powered (braked) wheel, else 0
     PerWheel<double> slope{};                    // ALPHA
     PerWheel<double> sin_slope{}, cos_slope{};   // SINA, COSA
     std::array<double, support_slots> beam_to_horizontal{};  // BETAP
