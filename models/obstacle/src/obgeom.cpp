@@ -143,6 +143,8 @@ void elements_of(HubProfile& hub, const Geometry& g, bool is_mound, bool is_flat
             hub.e[i] = -dx;
             hub.f[i] = -(hub.d[i] * hub.hx[i] + hub.e[i] * hub.hz[i]);
         }
+        hub.line_slope[i] = -hub.d[i] / hub.e[i];
+        hub.line_intercept[i] = -hub.f[i] / hub.e[i];
     }
 }
 

@@ -19,8 +19,7 @@ Elevation wheel3(const HubProfile& hub, double xp, double zp) {
     }
     double zprof = 0.0;
     if (hub.a[ih] != 1.0) {  // line
-        const double s = -hub.d[ih] / hub.e[ih];
-        const double t = -hub.f[ih] / hub.e[ih];
+        const double s = hub.line_slope[ih], t = hub.line_intercept[ih];
         zprof = s * xp + t;
     } else {  // arc: upper branch of z^2 + E z + (x^2 + D x + F) = 0
         const double b = 0.5 * hub.e[ih];
@@ -54,8 +53,7 @@ Placement wheel2(const HubProfile& hub, const Geometry& g, int max_element, doub
     Placement p;
     p.element = ih2;
     if (hub.a[ih2] != 1.0) {  // line: intersect z = S x + T with the circle about P1
-        const double s = -hub.d[ih2] / hub.e[ih2];
-        const double t = -hub.f[ih2] / hub.e[ih2];
+        const double s = hub.line_slope[ih2], t = hub.line_intercept[ih2];
         const double a = s * s + 1.0;
         const double b = s * (t - zp1) - xp1;
         const double c = (t - zp1) * (t - zp1) + xp1 * xp1 - r12sq;

@@ -29,6 +29,8 @@ struct HubProfile {
     std::array<ElemKind, elements> kind{};
     // The quadratic A x^2 + B x z + C z^2 + D x + E z + F = 0 of each element (HA..HF).
     std::array<double, elements> a{}, b{}, c{}, d{}, e{}, f{};
+    // A line element (A = 0) as z = S x + T: S = -D/E, T = -F/E (the divisions WHEEL2/3 did per call)
+    std::array<double, elements> line_slope{}, line_intercept{};
     double radius_in = 0.0;
     HubCase hub_case = HubCase::flat;
 };
