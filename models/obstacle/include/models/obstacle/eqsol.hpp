@@ -123,14 +123,16 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
         if (settings.cauchy_first_step && attempt == 0) {
             SmallMatrix jac(n, n);
             if (functor.df(x, nullptr, jac) < 0) break;  // a probe met ACC (NS01A tests them too)
-            SmallVector g;
-            small_kernels::transpose_times(jac, functor.df_f0, g);  // J^T f
-            const double jg = (jac * g).squaredNorm();
-            if (jg > 0.0) bound = std::min(bound, std::pow(g.norm(), 3) / jg);
+            SmallVector g, jg_vec;
+            small_kernels::transpose_times(jac, functor.df_f0, g);  // g = J^T f
+            small_kernels::times(jac, g, jg_vec);                   // J g
+            const double jg = small_kernels::squared_norm(jg_vec.data(), n);
+            const double g_norm = std::sqrt(small_kernels::squared_norm(g.data(), n));  // Eigen's norm()
+            if (jg > 0.0) bound = std::min(bound, std::pow(g_norm, 3) / jg);
             functor.cached_x = x;
             functor.cached_jac = jac;
         }
-        const double xnorm = x.norm();
+        const double xnorm = std::sqrt(small_kernels::squared_norm(x.data(), n));  // x.norm()
         const double factor = xnorm > 0.0 ? bound / xnorm : bound;
         const SmallVector* known_f = attempt > 0 ? &functor.best.f
                                      : settings.cauchy_first_step ? &functor.df_f0

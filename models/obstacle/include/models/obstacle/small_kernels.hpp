@@ -3,7 +3,7 @@
 // order of Eigen 3.4's code paths for these dynamic-size, max-8 types on baseline x86-64 (SSE2
 // packets of 2 doubles, no FMA), so that the results are bit-identical to
 //   Eigen::HouseholderQR<SmallMatrix> qr(a); qr.matrixQR(); qr.householderQ();
-//   q.transpose() * v;   r.triangularView<Eigen::Upper>() * v;
+//   q.transpose() * v;   a * v;   r.triangularView<Eigen::Upper>() * v;   v.squaredNorm();
 // Eigen spends most of its time for n = 3..6 in expression and size dispatch, not arithmetic.
 //
 // The orders, from Eigen's sources:
@@ -126,6 +126,19 @@ inline void transpose_times(const SmallMatrix& a, const SmallVector& v, SmallVec
     const Index n = size_or<N>(a.rows());
     out.resize(n);
     for (Index i = 0; i < n; ++i) out[i] = gemv_dot(a.data() + i * n, v.data(), n);
+}
+
+// out = a v (a square), as Eigen's column-major gemv: per row, the columns in order from +0, added to
+// a zeroed result
+template <int N = Eigen::Dynamic>
+inline void times(const SmallMatrix& a, const SmallVector& v, SmallVector& out) {
+    const Index n = size_or<N>(a.rows());
+    out.resize(n);
+    for (Index i = 0; i < n; ++i) {
+        double sum = 0.0;
+        for (Index j = 0; j < n; ++j) sum = a(i, j) * v[j] + sum;
+        out[i] = 0.0 + sum;
+    }
 }
 
 // out = upper(r) v + add
