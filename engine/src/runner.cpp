@@ -55,7 +55,12 @@ unsigned resolve_threads(unsigned requested) {
     return static_cast<unsigned>(std::max(1, tbb::info::default_concurrency()));
 }
 
-RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, const RunContext& context) {
+namespace {
+
+// `budget` > 0: the deadline starts with the model's own clock, as wall_s does, so a timed-out run
+// has wall_s >= its budget (the engine's hashing and input building are not charged to it).
+RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, RunContext context,
+                      clock::duration budget) {
     RunRecord record;
     record.run_id = run_id;
     auto start = clock::now();
@@ -63,6 +68,7 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
         record.point_hash = plan.point_hash(run_id);
         const json input = plan.input(run_id);
         start = clock::now();  // wall_s is the model's own time: the engine's share is measurable apart
+        if (budget.count() > 0) context.deadline = start + budget;
         record.result = model.run(input, context);
         if (!record.result.ok() && record.result.message.empty()) {
             record.result.message = "the model reported " + std::string(to_string(record.result.outcome)) + " without a reason";
@@ -84,6 +90,12 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
     }
     record.wall_s = seconds_since(start);
     return record;
+}
+
+}  // namespace
+
+RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, const RunContext& context) {
+    return execute_run(model, plan, run_id, context, clock::duration::zero());
 }
 
 RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& plan, const RunnerOptions& options) {
@@ -121,8 +133,8 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
                         if (skip && (*skip)[row]) continue;
                         RunContext context;
                         context.want_series = study.want_series;
-                        context.deadline = budget_duration.count() > 0 ? clock::now() + budget_duration : clock::time_point::max();
-                        queue.push(execute_run(model, plan, selection.run_id(row), context));
+                        context.deadline = clock::time_point::max();  // set from budget_duration at the model's start
+                        queue.push(execute_run(model, plan, selection.run_id(row), context, budget_duration));
                     }
                     bodies_done.fetch_add(1, std::memory_order_release);
                 });
