@@ -3,8 +3,8 @@
 // stack: Eigen's version allocates ~25 heap blocks per solve (its vectors, the QR, the Givens
 // lists), which was a third of the M151 table's time.
 //
-// The arithmetic is Eigen's, statement for statement (dogleg, r1updt, r1mpyq included, with
-// r1updt's `v_givens` in its second loop kept as it is), so results are bit-identical. The dense
+// The arithmetic is Eigen's, statement for statement (dogleg, r1updt, r1mpyq included), so results
+// are bit-identical, except where Eigen's r1updt read an uninitialised rotation (see there). The dense
 // kernels (QR, Q, Q^T f, R x) are plain loops in Eigen's operation order (small_kernels.hpp).
 // EQSOL uses no variable scaling, so hybrj's diag is 1 and its products and quotients by diag
 // (exact) are left out.
@@ -184,8 +184,13 @@ inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Ro
                 s(j, i) = temp;
             }
             w_givens[j] = givens;
-        } else
-            v_givens[j] = identity;  // sic (Eigen)
+        } else {
+            // MINPACK's r1updt: no rotation where w(j) = 0. Eigen's port writes v_givens[j] here (a
+            // slip) and leaves w_givens[j] unset, so r1mpyq then applied an uninitialised rotation:
+            // results depended on the stack contents, different at -j1 and -j2 for a trailer
+            // crossing of the M151; the M60A1 tight table takes this branch too.
+            w_givens[j] = identity;
+        }
         if (s(j, j) == 0.) *sing = true;
     }
     s(n - 1, n - 1) = w[n - 1];
