@@ -23,26 +23,36 @@ double seconds_since(clock::time_point start) {
 }
 
 // Producers block when it is full; the consumer can wait with a timeout (for its ticks).
+// Workers hand finished records to the writer in batches: a push wakes the writer only once
+// `wake_batch` records wait (or for the end marker); otherwise the writer wakes on its tick timeout
+// and takes whatever is there. Waking it per record cost two context switches per run, which
+// preempted a worker in mid-run on a 2-core machine (the obstacle model's 0.2 ms runs took 12 %
+// longer at -j2 than at -j1).
 class BoundedQueue {
 public:
-    explicit BoundedQueue(std::size_t capacity) : capacity_(capacity) {}
-    void push(RunRecord&& record) {
+    BoundedQueue(std::size_t capacity, std::size_t wake_batch)
+        : capacity_(capacity), wake_batch_(std::max<std::size_t>(1, std::min(wake_batch, capacity))) {}
+    void push(RunRecord&& record, bool wake = false) {
         std::unique_lock lock(mutex_);
         not_full_.wait(lock, [&] { return items_.size() < capacity_; });
         items_.push_back(std::move(record));
-        not_empty_.notify_one();
+        if (wake || items_.size() >= wake_batch_) not_empty_.notify_one();
     }
-    bool pop_for(RunRecord& out, std::chrono::duration<double> timeout) {
+    // Moves every waiting record into `out` (empty on timeout).
+    void pop_all_for(std::deque<RunRecord>& out, std::chrono::duration<double> timeout) {
         std::unique_lock lock(mutex_);
-        if (!not_empty_.wait_for(lock, timeout, [&] { return !items_.empty(); })) return false;
-        out = std::move(items_.front());
-        items_.pop_front();
-        not_full_.notify_one();
-        return true;
+        not_empty_.wait_for(lock, timeout, [&] { return items_.size() >= wake_batch_ || ends_waiting(); });
+        out.swap(items_);
+        items_.clear();
+        lock.unlock();
+        not_full_.notify_all();
     }
 
 private:
-    std::size_t capacity_;
+    bool ends_waiting() const {
+        return !items_.empty() && items_.back().run_id == std::numeric_limits<std::uint64_t>::max();
+    }
+    std::size_t capacity_, wake_batch_;
     std::mutex mutex_;
     std::condition_variable not_full_, not_empty_;
     std::deque<RunRecord> items_;
@@ -109,7 +119,7 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
 
     std::atomic<std::uint64_t> next_row{0};
     std::atomic<bool> stop{false};
-    BoundedQueue queue(std::max<std::size_t>(options.queue_capacity, 1));
+    BoundedQueue queue(std::max<std::size_t>(options.queue_capacity, 1), 64);
     const std::vector<bool>* skip = options.skip_rows;
     std::uint64_t skipped = 0;
     if (skip) for (std::uint64_t row = 0; row < rows; ++row) skipped += (*skip)[row] ? 1 : 0;
@@ -145,7 +155,7 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
         static_cast<void>(bodies_done.load(std::memory_order_acquire));
         RunRecord end;
         end.run_id = std::numeric_limits<std::uint64_t>::max();
-        queue.push(std::move(end));
+        queue.push(std::move(end), true);
     });
 
     std::exception_ptr writer_error;
@@ -153,9 +163,10 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
     progress.total = rows - skipped;
     auto last_tick = clock::now();
     const auto tick_interval = std::chrono::duration<double>(options.tick_interval_s);
-    for (;;) {
-        RunRecord record;
-        const bool got = queue.pop_for(record, tick_interval);
+    std::deque<RunRecord> batch;
+    bool ended = false;
+    while (!ended) {
+        queue.pop_all_for(batch, tick_interval);
         if (!writer_error && options.tick && clock::now() - last_tick >= tick_interval) {
             try {
                 options.tick();
@@ -165,25 +176,30 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
             }
             last_tick = clock::now();
         }
-        if (!got) continue;
-        if (record.run_id == std::numeric_limits<std::uint64_t>::max()) break;
-        if (writer_error) continue;  // drain so the workers never block
-        try {
-            const bool failed = record.status == RunStatus::failed;
-            if (options.sink) options.sink(std::move(record));
-            ++progress.done;
-            if (failed) {
-                ++progress.failed;
-                if (options.fail_fast) stop = true;
+        for (RunRecord& record : batch) {
+            if (record.run_id == std::numeric_limits<std::uint64_t>::max()) {
+                ended = true;
+                break;
             }
-            if (options.on_progress) {
-                progress.elapsed_s = seconds_since(start);
-                options.on_progress(progress);
+            if (writer_error) continue;  // drain so the workers never block
+            try {
+                const bool failed = record.status == RunStatus::failed;
+                if (options.sink) options.sink(std::move(record));
+                ++progress.done;
+                if (failed) {
+                    ++progress.failed;
+                    if (options.fail_fast) stop = true;
+                }
+                if (options.on_progress) {
+                    progress.elapsed_s = seconds_since(start);
+                    options.on_progress(progress);
+                }
+            } catch (...) {
+                writer_error = std::current_exception();
+                stop = true;
             }
-        } catch (...) {
-            writer_error = std::current_exception();
-            stop = true;
         }
+        batch.clear();
     }
     launcher.join();
     if (writer_error) std::rethrow_exception(writer_error);
