@@ -18,7 +18,10 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(sweep_warnings INTERFACE)
-target_compile_options(sweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-missing-field-initializers: GCC 12 warns on C++20 designated initializers that leave members
+# to their default member initializers ({.min = 0.0} for a Range), which is their point.
+target_compile_options(sweep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                                                -Wno-missing-field-initializers)
 if(SWEEP_WERROR)
   target_compile_options(sweep_warnings INTERFACE -Werror)
 endif()

@@ -61,7 +61,9 @@ TEST(TrainStudies, Figure8StudyReproducesTheImportedDeck) {
         const auto& b = from_deck.scalars[k];
         EXPECT_EQ(a.output, b.output);
         EXPECT_EQ(a.index, b.index);
-        if (!(std::isnan(a.value) && std::isnan(b.value))) EXPECT_EQ(a.value, b.value) << model->outputs()[a.output].name;
+        if (!(std::isnan(a.value) && std::isnan(b.value))) {
+            EXPECT_EQ(a.value, b.value) << model->outputs()[a.output].name;
+        }
     }
     ASSERT_EQ(from_config.series.size(), from_deck.series.size());
     for (std::size_t k = 0; k < from_config.series.size(); ++k) {
@@ -107,7 +109,9 @@ TEST(TrainStudies, RunsAreDeterministic) {
     const auto b = model->run(input, sweep::RunContext{});
     ASSERT_EQ(a.scalars.size(), b.scalars.size());
     for (std::size_t k = 0; k < a.scalars.size(); ++k) {
-        if (!std::isnan(a.scalars[k].value)) EXPECT_EQ(a.scalars[k].value, b.scalars[k].value);
+        if (!std::isnan(a.scalars[k].value)) {
+            EXPECT_EQ(a.scalars[k].value, b.scalars[k].value);
+        }
     }
 }
 
