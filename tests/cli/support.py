@@ -6,6 +6,8 @@ import sys
 import tempfile
 import unittest
 
+import h5py
+
 SOURCE_DIR = os.environ.get("SWEEP_SOURCE_DIR", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
 TESTBIN = os.environ.get("SWEEP_TESTBIN", os.path.join(SOURCE_DIR, "build", "sweep-testbin"))
 SWEEP = os.environ.get("SWEEP_BIN", os.path.join(SOURCE_DIR, "build", "sweep"))
@@ -36,3 +38,15 @@ class TempDirTest(unittest.TestCase):
         with open(path, "w") as f:
             json.dump(study, f, indent=2)
         return path
+
+
+def read_runs(path):
+    """(status list, {run_id: (outcome, message)}, {output column: values}) of a results file."""
+    with h5py.File(path, "r") as f:
+        status = [int(s) for s in f["runs/status"][()]]
+        failures = {}
+        if "failures/run_id" in f:
+            for i, o, m in zip(f["failures/run_id"][()], f["failures/outcome"][()], f["failures/message"][()]):
+                failures[int(i)] = (o.decode(), m.decode())
+        outputs = {name: d[()] for name, d in f["runs"].items() if d.attrs.get("role", b"") in ("output", b"output")}
+    return status, failures, outputs

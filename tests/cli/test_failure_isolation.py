@@ -11,27 +11,10 @@ import re
 import shutil
 import unittest
 
-import h5py
 
-from support import SOURCE_DIR, SWEEP, TempDirTest, run
+from support import read_runs, SOURCE_DIR, SWEEP, TempDirTest, run
 
 CONFIGS = os.path.join(SOURCE_DIR, "configs")
-
-
-def read(path):
-    """status, {run_id: (outcome, message)}, {output column: values} of a results file."""
-    with h5py.File(path, "r") as f:
-        status = [int(s) for s in f["runs/status"][()]]
-        failures = {}
-        if "failures/run_id" in f:
-            for i, o, m in zip(f["failures/run_id"][()], f["failures/outcome"][()], f["failures/message"][()]):
-                failures[int(i)] = (o.decode(), m.decode())
-        outputs = {}
-        for name, d in f["runs"].items():
-            role = d.attrs.get("role", b"")
-            if (role.decode() if isinstance(role, bytes) else role) == "output":
-                outputs[name] = d[()]
-    return status, failures, outputs
 
 
 def same(a, b):
@@ -50,7 +33,7 @@ class IsolationTest(TempDirTest):
         good run must have finite; one_run_study(i): the study of run i alone."""
         r, out = self.run_study(study, "mixed")
         self.assertEqual(r.returncode, 1, "the study completes with some runs failed\n" + r.stderr)
-        status, failures, outputs = read(out)
+        status, failures, outputs = read_runs(out)
         self.assertGreaterEqual(len(outputs), 15, "the output columns were found")
         self.assertEqual(sorted(failures), sorted(expected_failures))
         for run_id, (outcome, pattern) in expected_failures.items():
@@ -66,7 +49,7 @@ class IsolationTest(TempDirTest):
             for name in finite:
                 self.assertTrue(math.isfinite(outputs[name][i]), f"run {i} {name} = {outputs[name][i]}")
             _, alone = self.run_study(one_run_study(i), f"alone{i}")
-            s1, f1, o1 = read(alone)
+            s1, f1, o1 = read_runs(alone)
             self.assertEqual((s1, f1), ([0], {}), f"run {i} alone")
             for name, values in outputs.items():
                 if name in o1:

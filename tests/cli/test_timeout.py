@@ -11,22 +11,9 @@ import unittest
 
 import h5py
 
-from support import SOURCE_DIR, SWEEP, TempDirTest, run
+from support import read_runs, SOURCE_DIR, SWEEP, TempDirTest, run
 
 CARS = os.path.join(SOURCE_DIR, "configs", "cars")
-
-
-def read_runs(path):
-    """(status list, {run_id: (outcome, message)}, {column: values}) of a results file."""
-    with h5py.File(path, "r") as f:
-        status = [int(s) for s in f["runs/status"][()]]
-        failures = {}
-        if "failures/run_id" in f:
-            for i, o, m in zip(f["failures/run_id"][()], f["failures/outcome"][()], f["failures/message"][()]):
-                failures[int(i)] = (o.decode(), m.decode())
-        columns = {name: f["runs"][name][()] for name in f["runs"]
-                   if f["runs"][name].attrs.get("role", b"") in ("output", b"output")}
-    return status, failures, columns
 
 
 class OscillatorTimeout(TempDirTest):
