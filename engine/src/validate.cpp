@@ -6,22 +6,10 @@
 
 #include "sweep/error.hpp"
 #include "sweep/input.hpp"
+#include "sweep/parameter_builder.hpp"
 
 namespace sweep {
 namespace {
-
-std::string type_name(ValueType type) {
-    switch (type) {
-    case ValueType::number: return "a number";
-    case ValueType::integer: return "an integer";
-    case ValueType::boolean: return "a boolean";
-    case ValueType::string: return "a string";
-    case ValueType::object: return "an object";
-    case ValueType::array: return "an array";
-    case ValueType::any: return "any value";
-    }
-    return "any value";
-}
 
 std::string number_text(double v) { return format_number(v); }
 
@@ -72,7 +60,7 @@ private:
 
 void check_value(const ParameterDecl& decl, const json& value, const std::string& pointer) {
     auto wrong = [&](const std::string& got) {
-        throw InputError(pointer, "expected " + type_name(decl.type) + " for \"" + decl.path + "\", got " + got);
+        throw InputError(pointer, "expected " + declare::type_name(decl.type) + " for \"" + decl.path + "\", got " + got);
     };
     switch (decl.type) {
     case ValueType::number:
@@ -80,11 +68,9 @@ void check_value(const ParameterDecl& decl, const json& value, const std::string
         if (!value.is_number()) wrong(json_type_name(value));
         const double v = value.get<double>();
         if (decl.type == ValueType::integer && std::floor(v) != v) wrong(number_text(v));
-        Range range{decl.minimum, decl.maximum, decl.minimum_exclusive, decl.maximum_exclusive};
-        if (!range.contains(v)) {
+        if (!declare::range_of(decl).contains(v)) {
             throw InputError(pointer, "value " + number_text(v) + " out of range for \"" + decl.path + "\" (expected " +
-                                          type_name(decl.type) + " " + range.describe() +
-                                          (decl.unit.empty() || decl.unit == "1" ? "" : " " + decl.unit) + ")");
+                                          declare::expected_value(decl) + ")");
         }
         break;
     }

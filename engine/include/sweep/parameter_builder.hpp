@@ -92,20 +92,40 @@ inline const ParameterDecl& declaration(const std::vector<ParameterDecl>& decls,
     throw std::logic_error("no parameter declaration \"" + std::string(path) + "\"");
 }
 
+// "a number", "an integer", ... as the validator's messages name a declared type.
+inline std::string type_name(ValueType type) {
+    switch (type) {
+    case ValueType::number: return "a number";
+    case ValueType::integer: return "an integer";
+    case ValueType::boolean: return "a boolean";
+    case ValueType::string: return "a string";
+    case ValueType::object: return "an object";
+    case ValueType::array: return "an array";
+    case ValueType::any: return "any value";
+    }
+    return "any value";
+}
+
+// What a declared number may be, in the validator's words: "a number > 0 mph", "an integer in [1, 2]".
+inline std::string expected_value(const ParameterDecl& decl) {
+    std::string text = type_name(decl.type);
+    const std::string bounds = range_of(decl).describe();
+    if (!bounds.empty()) text += " " + bounds;
+    if (!decl.unit.empty() && decl.unit != "1") text += " " + decl.unit;
+    return text;
+}
+
 // Why `value`, read as `name` (the legacy field, "EFFRAD(2)") into `where` (the parameter,
 // "vehicle.supports[1].radius_in"), is outside the declared range, in the validator's words:
 //   EFFRAD(2) = -14 out of range for "vehicle.supports[1].radius_in" (expected a number > 0 in)
 // Nothing when it is inside.
 inline std::optional<std::string> out_of_range(const ParameterDecl& decl, double value, std::string_view name,
                                                std::string_view where) {
-    const Range range = range_of(decl);
-    if (range.contains(value)) return std::nullopt;
+    if (range_of(decl).contains(value)) return std::nullopt;
     std::string message(name);
     message += " = " + format_number(value) + " out of range for \"";
     message += where;
-    message += "\" (expected a number " + range.describe();
-    if (!decl.unit.empty() && decl.unit != "1") message += " " + decl.unit;
-    message += ")";
+    message += "\" (expected " + expected_value(decl) + ")";
     return message;
 }
 
