@@ -117,7 +117,7 @@ double statics_bound(double weight, double obaa_deg) {
 // are compared and printed, not asserted.
 TEST(AppendixD, M60A1AllObstaclesAndTrends) {
     const so::Vehicle v = so::preprocess(obstacle_test::vehicle_input("m60a1"));
-    const double weight = 112000.0;
+    const double weight = -v.cg_force_z_lb[0];  // the loaded weight (one unit): 112 000 lb proposed
     const double heights[] = {3.15, 15.75, 33.46}, angles[] = {112, 142, 154, 164, 196, 206, 218, 248},
                  widths[] = {5.88, 29.88, 141.6};
     double largest = 0.0, largest_height = 0.0, largest_angle = 0.0;
@@ -180,12 +180,14 @@ TEST(AppendixD, M60A1AllObstaclesAndTrends) {
 // stopping far from a solution in the listing. Rows 63 and 65 are 12 % and 7 % above it: the weight
 // is a proposal, so those two prove nothing. The port stays under the bound on every row (above).
 TEST(AppendixD, M60A1PublishedRowsAboveTheStaticsBound) {
+    const double weight = -so::preprocess(obstacle_test::vehicle_input("m60a1")).cg_force_z_lb[0];
+    ASSERT_NEAR(weight, 112000.0, 1e-6);  // the proposal's weight this comparison is about
     std::vector<int> above;
     for (const Row& r : appendix_d("m60a1_appendix_d.csv")) {
-        if (std::isnan(r.foomax) || r.foomax <= statics_bound(112000.0, r.angle)) continue;
+        if (std::isnan(r.foomax) || r.foomax <= statics_bound(weight, r.angle)) continue;
         above.push_back(r.row);
         std::printf("row %d (%.2f in, %.0f deg, %.2f in): FOOMAX %.1f lb = %.2f x the bound\n", r.row, r.height, r.angle,
-                    r.width, r.foomax, r.foomax / statics_bound(112000.0, r.angle));
+                    r.width, r.foomax, r.foomax / statics_bound(weight, r.angle));
     }
     EXPECT_EQ(above, (std::vector<int>{18, 42, 63, 65}));
 }
