@@ -1,5 +1,6 @@
 #include "sweep/axes.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "sweep/error.hpp"
@@ -41,6 +42,32 @@ bool Axis::numeric_single_param() const {
     return true;
 }
 
+namespace {
+
+bool is_prefix(const ParamPath& a, const ParamPath& b) {  // a's tokens start b's (or equal them)
+    const auto& x = a.tokens();
+    const auto& y = b.tokens();
+    return x.size() <= y.size() && std::equal(x.begin(), x.end(), y.begin());
+}
+
+// Writes that commute and never touch a container another write passes through: rewriting them
+// in place over an earlier run's input gives exactly the input built from a fresh copy of the base.
+bool disjoint_leaves(const std::vector<Axis>& axes) {
+    std::vector<const ParamPath*> paths;
+    for (const auto& axis : axes) {
+        if (axis.kind == Axis::Kind::cases) return false;  // a merge may add keys a later case lacks
+        for (const auto& param : axis.params) paths.push_back(&param.path);
+    }
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        for (std::size_t j = i + 1; j < paths.size(); ++j) {
+            if (is_prefix(*paths[i], *paths[j]) || is_prefix(*paths[j], *paths[i])) return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
 RunPlan::RunPlan(json base, std::vector<Axis> axes) : base_(std::move(base)), axes_(std::move(axes)) {
     strides_.assign(axes_.size(), 1);
     run_count_ = 1;
@@ -53,6 +80,7 @@ RunPlan::RunPlan(json base, std::vector<Axis> axes) : base_(std::move(base)), ax
         }
         run_count_ *= n;
     }
+    leaves_disjoint_ = disjoint_leaves(axes_);
 }
 
 std::vector<std::size_t> RunPlan::indices(std::uint64_t run_id) const {
@@ -69,6 +97,16 @@ json RunPlan::input(std::uint64_t run_id) const {
     const auto idx = indices(run_id);
     for (std::size_t a = 0; a < axes_.size(); ++a) axes_[a].apply(idx[a], in);
     return in;
+}
+
+void RunPlan::fill_input(std::uint64_t run_id, json& work) const {
+    if (!leaves_disjoint_ || work.is_null()) work = base_;
+    try {
+        for (std::size_t a = 0; a < axes_.size(); ++a) axes_[a].apply(index(run_id, a), work);
+    } catch (...) {
+        work = nullptr;  // half rewritten: the next call starts from the base
+        throw;
+    }
 }
 
 json RunPlan::point(std::uint64_t run_id) const {

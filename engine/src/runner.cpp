@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 #include <thread>
+#include <utility>
 
 #include <condition_variable>
 #include <deque>
@@ -69,17 +70,18 @@ namespace {
 
 // `budget` > 0: the deadline starts with the model's own clock, as wall_s does, so a timed-out run
 // has wall_s >= its budget (the engine's hashing and input building are not charged to it).
+// `work` is the thread's input, rewritten in place run after run (RunPlan::fill_input).
 RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, RunContext context,
-                      clock::duration budget) {
+                      clock::duration budget, json& work) {
     RunRecord record;
     record.run_id = run_id;
     auto start = clock::now();
     try {
         record.point_hash = plan.point_hash(run_id);
-        const json input = plan.input(run_id);
+        plan.fill_input(run_id, work);
         start = clock::now();  // wall_s is the model's own time: the engine's share is measurable apart
         if (budget.count() > 0) context.deadline = start + budget;
-        record.result = model.run(input, context);
+        record.result = model.run(std::as_const(work), context);
         if (!record.result.ok() && record.result.message.empty()) {
             record.result.message = "the model reported " + std::string(to_string(record.result.outcome)) + " without a reason";
         }
@@ -105,7 +107,8 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
 }  // namespace
 
 RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, const RunContext& context) {
-    return execute_run(model, plan, run_id, context, clock::duration::zero());
+    json work;
+    return execute_run(model, plan, run_id, context, clock::duration::zero(), work);
 }
 
 RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& plan, const RunnerOptions& options) {
@@ -136,6 +139,7 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
             tbb::task_arena arena(static_cast<int>(summary.threads));
             arena.execute([&] {
                 tbb::parallel_for(0u, summary.threads, [&](unsigned) {
+                    json work;
                     while (!stop.load(std::memory_order_relaxed)) {
                         if (options.interrupt && options.interrupt->load()) break;
                         const std::uint64_t row = next_row.fetch_add(1);
@@ -144,7 +148,7 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
                         RunContext context;
                         context.want_series = study.want_series;
                         context.deadline = clock::time_point::max();  // set from budget_duration at the model's start
-                        queue.push(execute_run(model, plan, selection.run_id(row), context, budget_duration));
+                        queue.push(execute_run(model, plan, selection.run_id(row), context, budget_duration, work));
                     }
                     bodies_done.fetch_add(1, std::memory_order_release);
                 });

@@ -58,6 +58,58 @@ TEST(RunPlan, CasesMergeIntoTheBase) {
     EXPECT_EQ(plan.point(1), json({{"variant", {{"label", "c"}, {"modes", 3}}}}));
 }
 
+// fill_input rewrites only the swept leaves of the thread's previous input: in every order of
+// runs it must give exactly input(run_id), and fall back to a fresh copy where leaves overlap.
+namespace {
+sweep::Study study_with_base(const std::string& base, const std::string& axes) {
+    return sweep::parse_study(R"({"model": "oscillator", "base": )" + base + R"(, "axes": )" + axes + "}", "/tmp/s.json");
+}
+void expect_fill_matches_input(const sweep::RunPlan& plan) {
+    json work;
+    for (std::uint64_t id = plan.run_count(); id-- > 0;) {  // backwards, then a stride: not the plan's order
+        plan.fill_input(id, work);
+        ASSERT_EQ(work, plan.input(id)) << "run " << id;
+    }
+    for (std::uint64_t k = 0; k < plan.run_count(); ++k) {
+        const std::uint64_t id = (k * 5) % plan.run_count();
+        plan.fill_input(id, work);
+        ASSERT_EQ(work, plan.input(id)) << "run " << id;
+    }
+}
+}  // namespace
+
+TEST(RunPlan, FillInputRewritesDisjointLeavesInPlace) {
+    const auto s = study_with_base(R"({"x0_m": 0.01, "car": {"mass_kg": 1, "springs": [1, 2, 3]}})",
+                                   R"([{"param": "car.springs[1]", "values": [20, 21, 22]},
+                                       {"param": "new.deep.leaf", "values": ["p", "q"]},
+                                       {"zip": {"car.mass_kg": [5, 6], "car.springs[2]": [30, 31]}},
+                                       {"param": "x0_m", "values": [0.1, 0.2, 0.3]}])");
+    const sweep::RunPlan plan(s.base, s.axes);
+    EXPECT_TRUE(plan.leaves_disjoint());
+    expect_fill_matches_input(plan);
+}
+
+TEST(RunPlan, FillInputRebuildsWhereSweptPathsNest) {
+    // "car" replaced whole by one axis while another indexes into it: in place, the second axis
+    // would index the previous run's shorter array; a fresh copy of the base every run gives input()
+    const auto a = study_with_base(R"({"car": {"springs": [1, 2, 3]}})",
+                                   R"([{"param": "car.springs[2]", "values": [7, 8]},
+                                       {"param": "car", "values": [{"springs": [1, 2, 3]}, {"springs": [4, 5, 6], "x": 1}]}])");
+    const sweep::RunPlan nested(a.base, a.axes);
+    EXPECT_FALSE(nested.leaves_disjoint());
+    expect_fill_matches_input(nested);
+    // a case that adds a key the next case lacks must not leave it behind
+    const auto b = study_with_base(R"({"x0_m": 0.01})", R"([{"cases": [{"label": "b", "modes": 3}, {"label": "c"}]},
+                                                            {"param": "mass_kg", "values": [1, 2]}])");
+    const sweep::RunPlan cases(b.base, b.axes);
+    EXPECT_FALSE(cases.leaves_disjoint());
+    expect_fill_matches_input(cases);
+    json work;
+    cases.fill_input(0, work);
+    cases.fill_input(2, work);
+    EXPECT_FALSE(work.contains("modes"));
+}
+
 TEST(RunPlan, TenMillionRunsPlanLazily) {
     const auto s = study(R"([{"param": "a", "linspace": {"start": 0, "stop": 1, "num": 1000}},
                              {"param": "b", "linspace": {"start": 0, "stop": 1, "num": 100}},

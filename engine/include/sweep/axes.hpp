@@ -50,6 +50,13 @@ public:
         return static_cast<std::size_t>(run_id / strides_[axis] % axes_[axis].size());
     }
     json input(std::uint64_t run_id) const;                           // the complete model input
+    // The same input written into `work`, which is null or what this call left there before (one
+    // per thread). Where the axes only set disjoint leaves (no cases axis, no swept path equal to
+    // or inside another), only those leaves are rewritten: the result equals input(run_id), without
+    // copying the base per run. Otherwise, or after a throw, `work` is rebuilt from the base.
+    void fill_input(std::uint64_t run_id, json& work) const;
+    // Whether fill_input and the validator may rewrite leaves in place (see above).
+    bool leaves_disjoint() const noexcept { return leaves_disjoint_; }
     // The swept values of the run as a canonical object {"param": value, ..., "case": i}; its hash
     // identifies the run's point independently of the run_id.
     json point(std::uint64_t run_id) const;
@@ -60,6 +67,7 @@ private:
     std::vector<Axis> axes_;
     std::vector<std::uint64_t> strides_;
     std::uint64_t run_count_ = 1;
+    bool leaves_disjoint_ = false;
 };
 
 }  // namespace sweep
