@@ -107,9 +107,16 @@ void run(const RunArgs& args, Context& context) {
     g_interrupted = false;
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
+    const auto started = std::chrono::steady_clock::now();
+    auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
     const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
-    const RunPlan plan = validate_study(study, *model, {.force = args.force});
+    const double load_s = seconds_since(started);
+    const unsigned threads = args.threads < 0 ? 0u : static_cast<unsigned>(args.threads);
+    const RunPlan plan = validate_study(study, *model, {.force = args.force, .threads = threads});
+    const double validate_s = seconds_since(started) - load_s;
     const Selection selection = parse_shard(args.shard, plan.run_count());
     const fs::path out = output_path(args, study, selection);
     if (args.resume && args.no_journal) throw InputError("--resume", "cannot resume without a journal (drop --no-journal)");
@@ -125,7 +132,7 @@ void run(const RunArgs& args, Context& context) {
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
 
     RunnerOptions options;
-    options.threads = args.threads < 0 ? 0u : static_cast<unsigned>(args.threads);
+    options.threads = threads;
     options.selection = selection;
     options.fail_fast = args.fail_fast;
     if (args.time_budget_s > 0) options.time_budget_s = args.time_budget_s;
@@ -172,8 +179,10 @@ void run(const RunArgs& args, Context& context) {
     }
     provenance["finished_utc"] = utc_now_iso8601();
     provenance["wall_s"] = summary.wall_s;
+    provenance["validate_s"] = validate_s;
     provenance["interrupted"] = summary.interrupted ? 1 : 0;
     AssembleReport report;
+    const auto assembly_started = std::chrono::steady_clock::now();
     if (args.no_journal) {
         write_part(out, study, *model, plan, selection, std::move(in_memory), provenance, true);
         report.not_run = summary.not_run;
@@ -186,7 +195,8 @@ void run(const RunArgs& args, Context& context) {
     if (!args.quiet) {
         std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
                   << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
-                  << summary.threads << " threads -> " << out.string() << '\n';
+                  << summary.threads << " threads -> " << out.string() << " (loading " << load_s << " s, validation " << validate_s
+                  << " s, writing the results file " << seconds_since(assembly_started) << " s)\n";
     }
     if (summary.interrupted) context.exit_code = Exit::interrupted;
     else if (summary.failed > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;

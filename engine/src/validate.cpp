@@ -1,12 +1,20 @@
 #include "sweep/validate.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <map>
 #include <set>
 
 #include "sweep/error.hpp"
 #include "sweep/input.hpp"
 #include "sweep/parameter_builder.hpp"
+#include "sweep/runner.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace sweep {
 namespace {
@@ -237,14 +245,43 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
         for (const auto& axis : study.axes) assign_checked(axis, 0, first);
         model_check(first, nullptr, 0);
         const auto first_indices = plan.indices(0);
+        tbb::task_arena arena(static_cast<int>(resolve_threads(options.threads)));
         for (std::size_t a = 0; a < study.axes.size(); ++a) {
             const auto& axis = study.axes[a];
             const std::size_t n = std::min(axis.size(), options.max_checked_values_per_axis);
-            for (std::size_t k = 1; k < n; ++k) {
-                json input = study.base;
-                for (std::size_t b = 0; b < study.axes.size(); ++b) assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
-                model_check(input, &axis, k);
-            }
+            // Values checked in parallel, each chunk on its own copy of the first run's input;
+            // the error reported is the lowest value's, as a serial loop would find it.
+            std::mutex mutex;
+            std::size_t failed_at = n;
+            std::exception_ptr failure;
+            std::atomic<std::size_t> lowest_failure{n};
+            arena.execute([&] {
+                tbb::parallel_for(tbb::blocked_range<std::size_t>(1, std::max<std::size_t>(n, 1), 16), [&](const auto& range) {
+                    json input;
+                    if (plan.leaves_disjoint()) input = first;
+                    for (std::size_t k = range.begin(); k < range.end() && k < lowest_failure.load(); ++k) {
+                        try {
+                            if (plan.leaves_disjoint()) {
+                                assign_checked(axis, k, input);  // the other axes' leaves stay at their first values
+                            } else {
+                                input = study.base;
+                                for (std::size_t b = 0; b < study.axes.size(); ++b)
+                                    assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
+                            }
+                            model_check(input, &axis, k);
+                        } catch (...) {
+                            std::lock_guard lock(mutex);
+                            if (k < failed_at) {
+                                failed_at = k;
+                                failure = std::current_exception();
+                                lowest_failure.store(k);
+                            }
+                            return;
+                        }
+                    }
+                });
+            });
+            if (failure) std::rethrow_exception(failure);
         }
         return plan;
     } catch (const InputError& e) {

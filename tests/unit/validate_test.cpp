@@ -51,6 +51,36 @@ TEST(Validate, ModelRulesAreCheckedPerAxisValue) {
               "s.json: /axes/0/zip/dt_s/1: time step must be smaller than t_end_s (2 s)");
 }
 
+TEST(Validate, ParallelChecksReportTheLowestFailingValue) {
+    // 2000 values, the model's rule broken from value 1234 on and again at 1999: whatever the
+    // thread count or which chunk fails first, the error names value 1234, as a serial loop would.
+    std::string values = "[";
+    for (int k = 0; k < 2000; ++k) values += (k ? ", " : "") + std::string(k == 1234 || k >= 1999 ? "0.005" : "1");
+    values += "]";
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto s = sweep::parse_study(R"({"model": "oscillator", "base": {"dt_s": 0.01},
+                                          "axes": [{"param": "label", "values": ["a", "b"]}, {"param": "t_end_s", "values": )" +
+                                          values + "}]}",
+                                      "s.json");
+    for (unsigned threads : {1u, 2u, 4u}) {
+        try {
+            sweep::validate_study(s, *model, {.threads = threads});
+            ADD_FAILURE() << "no error with " << threads << " threads";
+        } catch (const sweep::FileInputError& e) {
+            EXPECT_STREQ(e.what(), "s.json: /base/dt_s: time step must be smaller than t_end_s (0.005 s)") << threads;
+        }
+    }
+}
+
+TEST(Validate, ChecksEachValueAgainstTheOtherAxesFirstValues) {
+    // dt_s = 0.5 is checked with t_end_s = 1 and t_end_s = 0.1 with dt_s = 0.001 (each other's first
+    // values): both pass. Checking t_end_s = 0.1 with a dt_s left at 0.5 would reject the study
+    // (that run fails at run time, recorded, as the model's rule says).
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"zip": {"dt_s": [0.001, 0.5]}},
+                                                            {"param": "t_end_s", "values": [1, 0.1]}]})"),
+              "no error");
+}
+
 TEST(Validate, RunLimitNeedsForce) {
     const auto model = sweep::testing::make_oscillator_model();
     const auto s = sweep::parse_study(R"({"model": "oscillator", "limits": {"max_runs": 5},

@@ -15,6 +15,7 @@ struct ValidateOptions {
     // model.check() is called on the first run's input varied one axis value at a time; past this
     // many values on one axis the rest are left to run time (recorded as invalid_input failures).
     std::size_t max_checked_values_per_axis = 100'000;
+    unsigned threads = 0;  // for those checks: 0 = every core (the model's check must be thread-safe, as its run is)
 };
 
 // Resolves the model, checks every swept path, value type and range, the base input and the
