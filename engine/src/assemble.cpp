@@ -75,10 +75,13 @@ void scan(Part& part, const Study& study, const Model& model, std::map<std::stri
     for (const auto& name : h5::member_names(runs.id(), p)) {
         h5::Handle d = open_dataset(runs.id(), name, p + ": /runs/" + name);
         const auto type = columns::type_of(d.id());
-        auto [it, inserted] = schema.emplace(name, ColumnSchema{name, type, h5::read_attr_string(d.id(), "units"),
-                                                                h5::read_attr_string(d.id(), "role"),
-                                                                h5::read_attr_string(d.id(), "description")});
-        if (!inserted && it->second.type != type) throw InputError("", p + ": /runs/" + name + " has another type than in the other parts");
+        auto it = schema.find(name);
+        if (it == schema.end()) {  // the first part to hold a column gives its attributes
+            schema.emplace(name, ColumnSchema{name, type, h5::read_attr_string(d.id(), "units"), h5::read_attr_string(d.id(), "role"),
+                                              h5::read_attr_string(d.id(), "description")});
+        } else if (it->second.type != type) {
+            throw InputError("", p + ": /runs/" + name + " has another type than in the other parts");
+        }
         part.columns.insert(name);
         if (name == "run_id") part.ids = h5::read_int64(d.id(), p + ": /runs/run_id");
         if (name == "status") {

@@ -110,16 +110,15 @@ bool exists(hid_t parent, const std::string& path) {
 }
 
 std::vector<std::string> member_names(hid_t group, const std::string& file) {
-    H5G_info_t info;
-    check(H5Gget_info(group, &info), file + ": listing a group");
+    // One pass in name order: H5Lget_name_by_idx per member re-walks the group each call (its cost
+    // grew with the square of the members: a 32-column part took 5 M instructions to list).
     std::vector<std::string> names;
-    for (hsize_t i = 0; i < info.nlinks; ++i) {
-        const ssize_t size = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        if (size < 0) throw OutputError(file + ": reading a member name failed");
-        std::string name(static_cast<std::size_t>(size), '\0');
-        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
-        names.push_back(name);
-    }
+    hsize_t position = 0;
+    auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+        static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+        return 0;
+    };
+    check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &position, collect, &names), file + ": listing a group");
     return names;
 }
 
