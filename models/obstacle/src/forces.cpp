@@ -1,4 +1,5 @@
 // FORCES, CALFUN, NFORCE [L3151-3567] (ALGORITHM.md Sec. 8).
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +14,29 @@ struct SupportForce {
 };
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+// IFIX(LOG10(a)) for a = |XN| >= 0.01, as trunc(log10(a)), and 10^that as pow(10, .), with the same
+// bits but without the calls where that is certain: for 1 <= a < 1e22 the power k with
+// 10^k <= a < 10^(k+1) by comparison with the exact powers (the literals 1e0..1e22 are exact, and
+// pow returns an exact result exactly). Within a relative 1e-12 of a power, where log10's rounding
+// could decide, and outside that range, log10 and pow as before: away from the powers log10(a) is
+// more than 4e-13 from an integer, far beyond its error, so trunc gives k.
+struct ScalePower {
+    double exponent, scale;
+};
+constexpr std::array<double, 23> exact_powers_of_ten = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+ScalePower ifix_power_of_ten(double a) {
+    if (a >= 1.0 && a < 1e22) {
+        int k = 0;
+        while (a >= exact_powers_of_ten[k + 1]) ++k;
+        if (a >= exact_powers_of_ten[k] * (1.0 + 1e-12) && a <= exact_powers_of_ten[k + 1] * (1.0 - 1e-12))
+            return {static_cast<double>(k), exact_powers_of_ten[k]};
+    }
+    const double exponent = std::trunc(std::log10(a));  // IFIX truncates toward 0
+    return {exponent, std::nan("")};                  // scale: pow(10, exponent) where needed
+}
 
 }  // namespace
 
@@ -174,9 +198,10 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
     double exponent_before = std::nan(""), scale_before = 1.0;  // the loads usually share a power of ten
     for (int l = 1; l < neq; ++l) {
         if (xn[l] > -0.01 && xn[l] < 0.01) xn[l] = 0.01;
-        const double exponent = std::trunc(std::log10(std::fabs(xn[l])));  // IFIX truncates toward 0
+        const ScalePower power = ifix_power_of_ten(std::fabs(xn[l]));
+        const double exponent = power.exponent;
         if (!(exponent == exponent_before)) {  // (10^-0 = 10^0 exactly: -0 may stand for 0)
-            scale_before = std::pow(10.0, exponent);
+            scale_before = power.scale == power.scale ? power.scale : std::pow(10.0, exponent);
             exponent_before = exponent;
         }
         scale[l] = scale_before;

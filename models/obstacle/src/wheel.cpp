@@ -1,4 +1,4 @@
-// WHEEL1, WHEEL2, WHEEL3 [L4244-4412] (ALGORITHM.md Sec. 6).
+// WHEEL1, WHEEL2 [L4244-4369] (ALGORITHM.md Sec. 6); WHEEL3 is inline in geometry.hpp (ELEVAT calls it most).
 #include <algorithm>
 #include <cmath>
 
@@ -7,28 +7,6 @@
 #include "sweep/units.hpp"
 
 namespace sweep::obstacle {
-
-Elevation wheel3(const HubProfile& hub, double xp, double zp) {
-    // IH: HX(IH) <= XP < HX(IH+1); outside [HX1, HX10] element 1 or 9 is extrapolated.
-    int ih = elements - 1;
-    for (int i = 0; i < breakpoints; ++i) {
-        if (hub.hx[i] > xp) {
-            ih = std::max(i - 1, 0);
-            break;
-        }
-    }
-    double zprof = 0.0;
-    if (hub.a[ih] != 1.0) {  // line
-        const double s = hub.line_slope[ih], t = hub.line_intercept[ih];
-        zprof = s * xp + t;
-    } else {  // arc: upper branch of z^2 + E z + (x^2 + D x + F) = 0
-        const double b = 0.5 * hub.e[ih];
-        const double c = xp * xp + hub.d[ih] * xp + hub.f[ih];
-        const double disc = std::max(b * b - c, 0.0);  // E16: clamp at the element ends
-        zprof = -b + std::sqrt(disc);
-    }
-    return {zp - zprof, ih, zprof};
-}
 
 double wheel1(const HubProfile& hub, const Geometry& g, int ih, double xw, double zw, bool angle_snap) {
     const double threshold = angle_snap ? angle_snap_rad : -1.0;

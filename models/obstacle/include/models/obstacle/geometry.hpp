@@ -10,7 +10,9 @@
 // breakpoints e and e+1 and is the listing's element e+1 (1..9).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "models/obstacle/vehicle.hpp"
 
@@ -67,7 +69,28 @@ struct Elevation {
     int element = 0;            // IH
     double profile_z_in = 0.0;  // ZPROF
 };
-Elevation wheel3(const HubProfile& hub, double xp, double zp);
+// Inline: ELEVAT calls it for every wheel at every residual evaluation of MOVEB.
+inline Elevation wheel3(const HubProfile& hub, double xp, double zp) {
+    // IH: HX(IH) <= XP < HX(IH+1); outside [HX1, HX10] element 1 or 9 is extrapolated.
+    int ih = elements - 1;
+    for (int i = 0; i < breakpoints; ++i) {
+        if (hub.hx[i] > xp) {
+            ih = std::max(i - 1, 0);
+            break;
+        }
+    }
+    double zprof = 0.0;
+    if (hub.a[ih] != 1.0) {  // line
+        const double s = hub.line_slope[ih], t = hub.line_intercept[ih];
+        zprof = s * xp + t;
+    } else {  // arc: upper branch of z^2 + E z + (x^2 + D x + F) = 0
+        const double b = 0.5 * hub.e[ih];
+        const double c = xp * xp + hub.d[ih] * xp + hub.f[ih];
+        const double disc = std::max(b * b - c, 0.0);  // E16: clamp at the element ends
+        zprof = -b + std::sqrt(disc);
+    }
+    return {zp - zprof, ih, zprof};
+}
 
 // WHEEL1 [L4244-4265]: ground slope under a wheel centre (xw, zw) on element `element`.
 double wheel1(const HubProfile& hub, const Geometry& geometry, int element, double xw, double zw,
