@@ -49,20 +49,24 @@ double obstacle_height(const Geometry& g, double x) {
     return lerp(x, g.ox[8], g.oz[8], g.ox[9], g.oz[9]);
 }
 
-Clearance clear(const Vehicle& v, const Geometry& g, const State& s) {
+Clearance clear(const Vehicle& v, const Geometry& g, const State& s, ClearMemo* memo) {
     const double xh = s.x_hitch, zh = s.z_hitch;
     const std::size_t n1 = v.bottom1.size(), n2 = v.bottom2.size();
     Points xv1(n1), zv1(n1), xv2(n2), zv2(n2);
+    ClearMemo local;
+    ClearMemo& m = memo ? *memo : local;
+    m.bottom1.resize(n1);
+    m.bottom2.resize(n2);
     for (std::size_t i = 0; i < n1; ++i) {
-        const double angle = s.pitch[0] + v.bottom1[i].angle;  // one argument: cos and sin as one sincos
-        xv1[i] = xh + v.bottom1[i].r * std::cos(angle);
-        zv1[i] = zh + v.bottom1[i].r * std::sin(angle);
+        const auto d = m.bottom1[i](s.pitch[0] + v.bottom1[i].angle);
+        xv1[i] = xh + v.bottom1[i].r * d.cos;
+        zv1[i] = zh + v.bottom1[i].r * d.sin;
     }
     const bool two_units = v.unit_count == 2 && n2 > 0;
     for (std::size_t i = 0; i < n2; ++i) {
-        const double angle = s.pitch[1] + v.bottom2[i].angle;
-        xv2[i] = xh + v.bottom2[i].r * std::cos(angle);
-        zv2[i] = zh + v.bottom2[i].r * std::sin(angle);
+        const auto d = m.bottom2[i](s.pitch[1] + v.bottom2[i].angle);
+        xv2[i] = xh + v.bottom2[i].r * d.cos;
+        zv2[i] = zh + v.bottom2[i].r * d.sin;
     }
 
     // (a) the vehicle above each obstacle breakpoint

@@ -91,6 +91,9 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
     const EqsolSettings mset = moveb_settings(o, g.step_in);
     const double exit_x = g.hub[front].hx[breakpoints - 1];  // U18: HX(1,10)
 
+    ClearMemo clear_memo;  // the directions and solves of the last position (same bits: same results)
+    ForcesMemo forces_memo;
+    MovebMemo moveb_memo;
     int iloc = 0;
     do {
         if (expired && expired()) {
@@ -106,13 +109,13 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
             return out;
         }
         ++iloc;
-        const Clearance c = clear(v, g, s);
+        const Clearance c = clear(v, g, s, &clear_memo);
         if (c.clearance_in < out.clrmin_in) {
             out.clrmin_in = c.clearance_in;
             out.clrmin_where = c.where;
             out.clrmin_position = iloc;
         }
-        const ForcesResult f = forces(v, s, crr, xn, fset);
+        const ForcesResult f = forces(v, s, crr, xn, fset, &forces_memo);
         xn = f.xn;
         out.last_forces_ssq = f.ssq;
         out.max_forces_ssq = std::max(out.max_forces_ssq, f.ssq);
@@ -143,7 +146,7 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
         if (fsum < 0.0) fsum *= o.raf;  // U1
         foo_sum += fsum;
 
-        const MovebResult m = moveb(v, g, s, slope, o, mset);
+        const MovebResult m = moveb(v, g, s, slope, o, mset, &moveb_memo);
         out.max_moveb_ssq = std::max(out.max_moveb_ssq, m.ssq);
         if (!finite_state(s)) {
             out.failure = CrossingResult::Failure::diverged;

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "models/obstacle/forces.hpp"
 
@@ -38,9 +39,29 @@ ScalePower ifix_power_of_ten(double a) {
     return {exponent, std::nan("")};                  // scale: pow(10, exponent) where needed
 }
 
+template <class T, std::size_t N>
+bool same_bits(const std::array<T, N>& a, const std::array<T, N>& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(T) * N) == 0;
+}
+
+// Every input of a FORCES solve, bit for bit (the sines and cosines follow from the angles).
+bool same_solve(const ForcesMemo& m, const ForceSetup& f, const SmallVector& x0, const std::array<double, 6>& scale,
+                const EqsolSettings& e) {
+    const ForceSetup& p = m.setup;
+    const EqsolSettings& q = m.settings;
+    return m.valid && p.vehicle == f.vehicle && p.nw == f.nw && same_bits(p.rolling_resistance, f.rolling_resistance) &&
+           same_bits(p.slope, f.slope) && same_bits(p.beam_to_horizontal, f.beam_to_horizontal) &&
+           same_bits(p.x_arm, f.x_arm) && same_bits(p.z_arm, f.z_arm) && same_bits(p.cg_x, f.cg_x) &&
+           same_bits(p.cg_z, f.cg_z) && same_bits(m.scale, scale) && m.x0.size() == x0.size() &&
+           std::memcmp(m.x0.data(), x0.data(), sizeof(double) * static_cast<std::size_t>(x0.size())) == 0 &&
+           same_bits(q.dstep, e.dstep) && same_bits(q.dmax, e.dmax) && same_bits(q.acc, e.acc) &&
+           q.maxfun == e.maxfun && q.cauchy_first_step == e.cauchy_first_step;
+}
+
 }  // namespace
 
-ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double, support_slots>& crr) {
+ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double, support_slots>& crr,
+                       ForcesMemo* memo) {
     ForceSetup f;
     f.vehicle = &v;
     f.rolling_resistance = crr;
@@ -58,12 +79,26 @@ ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double
         f.beam_to_horizontal[i] = s.beam[i] + pitch;  // BETAP = BETA + THETA (U12: trailer uses THETA(2))
         // The sines and cosines where they are read (the others stay 0): SINA of every loaded wheel
         // (FORCES' starting CTF), COSA of a single wheel, SINB/COSB of a bogie beam (NFORCE).
-        if (single || nw != BogieState::rear_only) f.sin_slope[i][0] = std::sin(s.slope[i][0]);
-        if (single) f.cos_slope[i][0] = std::cos(s.slope[i][0]);
-        if (v.bogie[i] && nw != BogieState::front_only) f.sin_slope[i][1] = std::sin(s.slope[i][1]);
-        if (!single) {
-            f.sin_beam[i] = std::sin(f.beam_to_horizontal[i]);
-            f.cos_beam[i] = std::cos(f.beam_to_horizontal[i]);
+        if (memo) {  // the same values through the memo (both of each pair: one sincos)
+            if (single || nw != BogieState::rear_only) {
+                const auto d = memo->slope[i][0](s.slope[i][0]);
+                f.sin_slope[i][0] = d.sin;
+                if (single) f.cos_slope[i][0] = d.cos;
+            }
+            if (v.bogie[i] && nw != BogieState::front_only) f.sin_slope[i][1] = memo->slope[i][1](s.slope[i][1]).sin;
+            if (!single) {
+                const auto d = memo->beam[i](f.beam_to_horizontal[i]);
+                f.sin_beam[i] = d.sin;
+                f.cos_beam[i] = d.cos;
+            }
+        } else {
+            if (single || nw != BogieState::rear_only) f.sin_slope[i][0] = std::sin(s.slope[i][0]);
+            if (single) f.cos_slope[i][0] = std::cos(s.slope[i][0]);
+            if (v.bogie[i] && nw != BogieState::front_only) f.sin_slope[i][1] = std::sin(s.slope[i][1]);
+            if (!single) {
+                f.sin_beam[i] = std::sin(f.beam_to_horizontal[i]);
+                f.cos_beam[i] = std::cos(f.beam_to_horizontal[i]);
+            }
         }
         f.x_arm[i] = s.x_support[i] - s.x_hitch;
         f.z_arm[i] = s.z_support[i] - s.z_hitch;
@@ -174,8 +209,8 @@ std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& 
 }
 
 ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, support_slots>& crr,
-                    const ForceUnknowns& xn_in, const EqsolSettings& settings) {
-    ForceSetup setup = force_setup(v, s, crr);
+                    const ForceUnknowns& xn_in, const EqsolSettings& settings, ForcesMemo* memo) {
+    ForceSetup setup = force_setup(v, s, crr, memo);
     ForceUnknowns xn = xn_in;
     for (int i = 0; i < v.support_count; ++i)  // U8: a bogie back on two wheels: halve its guess
         if (s.nw_previous[i] != BogieState::both && s.nw[i] == BogieState::both) xn[i + 1] *= 0.5;
@@ -216,12 +251,21 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
         const auto r = force_residuals(setup, unscale(x));
         for (int l = 0; l < neq; ++l) fvec[l] = r[l];
     };
+    if (memo && same_solve(*memo, setup, x0, scale, settings)) return memo->result;
     ForcesResult out;
     out.solver = eqsol(residual, x0, settings);
     out.xn = unscale(out.solver.x);
     out.residual = force_residuals(setup, out.xn, &out.wheels);  // CALFUN again at the returned point
     out.ssq = 0.0;
     for (int l = 0; l < neq; ++l) out.ssq += out.residual[l] * out.residual[l];
+    if (memo) {
+        memo->valid = true;
+        memo->setup = setup;
+        memo->x0 = x0;
+        memo->scale = scale;
+        memo->settings = settings;
+        memo->result = out;
+    }
     return out;
 }
 

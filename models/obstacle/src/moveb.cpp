@@ -14,14 +14,15 @@ struct Elevat {
     const Vehicle& v;
     const Geometry& g;
     const Options& options;
+    // per support: direction CG -> support point, beam direction, limit wheel -> pivot (memo
+    // across the probes and positions)
+    MovebMemo& memo;
     double step = 0.0;
     double x_prev = 0.0, z_prev = 0.0;  // PXPCG, PZPCG
     std::array<Polar, 2> support{};     // (RBC1, THETB1), (RBC2, THETB2)
     std::array<BogieState, 2> nw{};
     int neql = 3;
     bool euclidean_step = false;
-    // per support: direction CG -> support point and beam direction (memo across the probes)
-    mutable std::array<SinCosMemo, 2> support_direction{}, beam_direction{};
     mutable State scratch{};  // positions of a trial point, thrown away
 
     bool free_bogie(int i) const { return v.bogie[i] && nw[i] == BogieState::both; }
@@ -39,7 +40,7 @@ struct Elevat {
         const double thet = xl[2];
         int beam_slot = 3;
         for (int i = 0; i < 2; ++i) {
-            const auto to_support = support_direction[i](support[i].angle + thet);
+            const auto to_support = memo.support_direction[i](support[i].angle + thet);
             double xb = xl[0] + support[i].r * to_support.cos;
             double zb = xl[1] + support[i].r * to_support.sin;
             const double half = 0.5 * v.bogie_width_in[i];
@@ -47,7 +48,7 @@ struct Elevat {
             const int first_eq = i == 0 ? 1 : (free_bogie(1) ? neql - 2 : neql - 1);
             if (free_bogie(i)) {
                 const double beta = xl[beam_slot++];
-                const auto beam = beam_direction[i](beta + thet);
+                const auto beam = memo.beam_direction[i](beta + thet);
                 const double ux = beam.cos, uz = beam.sin;
                 s.x_wheel[i][0] = xb + half * ux; s.z_wheel[i][0] = zb + half * uz;
                 s.x_wheel[i][1] = xb - half * ux; s.z_wheel[i][1] = zb - half * uz;
@@ -70,8 +71,9 @@ struct Elevat {
                 s.element[i][j] = e.element;
                 s.beam[i] = limit;
                 const double sign = j == 0 ? -1.0 : 1.0;
-                xb += sign * half * std::cos(limit + thet);
-                zb += sign * half * std::sin(limit + thet);
+                const auto to_pivot = memo.limit_direction[i](limit + thet);
+                xb += sign * half * to_pivot.cos;
+                zb += sign * half * to_pivot.sin;
             }
             s.x_support[i] = xb;
             s.z_support[i] = zb;
@@ -82,10 +84,12 @@ struct Elevat {
 }  // namespace
 
 MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, const Options& options,
-                  const EqsolSettings& settings) {
+                  const EqsolSettings& settings, MovebMemo* memo) {
     MovebResult out;
     s.nw_previous = s.nw;
-    Elevat el{v, g, options};
+    MovebMemo local;
+    MovebMemo& m = memo ? *memo : local;
+    Elevat el{v, g, options, m};
     el.step = g.step_in;
     el.euclidean_step = options.tolerance == ToleranceMode::tight;
     el.x_prev = s.x_cg[0];
@@ -102,8 +106,9 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
         if (++out.passes > options.max_state_passes) { out.passes_exhausted = true; break; }
         const int n = el.neql;
         SmallVector x0 = xl.head(n);
-        x0[0] = el.x_prev + g.step_in * std::cos(slope);  // OCR-FIX: "+" (motion is to +x)
-        x0[1] = el.z_prev + g.step_in * std::sin(slope);
+        const auto travel = m.travel(slope);
+        x0[0] = el.x_prev + g.step_in * travel.cos;  // OCR-FIX: "+" (motion is to +x)
+        x0[1] = el.z_prev + g.step_in * travel.sin;
         x0[2] = pitch_prev;  // XL(4..) keep the last solved bogie angles
         auto residual = [&](const SmallVector& x, SmallVector& f) { el(x, f, nullptr); };
         const EqsolResult r = eqsol(residual, x0, settings);
@@ -137,8 +142,9 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
             for (int i = 0; i < 2; ++i) {
                 if (el.nw[i] == BogieState::spridler) continue;  // already substituted (listing would loop)
                 const int k = front_spridler + i;
-                const double xs = s.x_cg[0] + v.to_support[k].r * std::cos(v.to_support[k].angle + s.pitch[0]);
-                const double zs = s.z_cg[0] + v.to_support[k].r * std::sin(v.to_support[k].angle + s.pitch[0]);
+                const auto to_spridler = m.spridler_direction[i](v.to_support[k].angle + s.pitch[0]);
+                const double xs = s.x_cg[0] + v.to_support[k].r * to_spridler.cos;
+                const double zs = s.z_cg[0] + v.to_support[k].r * to_spridler.sin;
                 if (wheel3(g.hub[k], xs, zs).elevation_in >= -spridler_interference_in) continue;
                 el.support[i] = v.to_support[k];
                 if (el.free_bogie(i)) {
@@ -163,8 +169,9 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
         if (s.nw[i] != BogieState::front_only && v.bogie[i])
             s.slope[i][1] = wheel1(g.hub[i], g, s.element[i][1], s.x_wheel[i][1], s.z_wheel[i][1], options.angle_snap);
     }
-    s.x_hitch = s.x_cg[0] + v.cg_to_hitch.r * std::cos(v.cg_to_hitch.angle + s.pitch[0]);
-    s.z_hitch = s.z_cg[0] + v.cg_to_hitch.r * std::sin(v.cg_to_hitch.angle + s.pitch[0]);
+    const auto to_hitch = m.hitch(v.cg_to_hitch.angle + s.pitch[0]);
+    s.x_hitch = s.x_cg[0] + v.cg_to_hitch.r * to_hitch.cos;
+    s.z_hitch = s.z_cg[0] + v.cg_to_hitch.r * to_hitch.sin;
     if (v.unit_count == 2) place_trailer(v, g, s, options);
     return out;
 }

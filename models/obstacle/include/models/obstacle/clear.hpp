@@ -2,7 +2,10 @@
 // and the obstacle polyline at the current position (ALGORITHM.md Sec. 7). Negative = interference.
 #pragma once
 
+#include <vector>
+
 #include "models/obstacle/geometry.hpp"
+#include "models/obstacle/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
@@ -16,7 +19,13 @@ struct Clearance {
 };
 
 // Throws std::runtime_error("CLERR ...") when a trailer point cannot be bracketed (unordered input).
-Clearance clear(const Vehicle& vehicle, const Geometry& geometry, const State& state);
+// The directions hitch -> bottom point of the last position, per point, kept by the crossing loop:
+// where the pitch did not change (flat ground, a flank), the same angle gives the same cos and sin.
+struct ClearMemo {
+    std::vector<SinCosMemo> bottom1, bottom2;
+};
+
+Clearance clear(const Vehicle& vehicle, const Geometry& geometry, const State& state, ClearMemo* memo = nullptr);
 
 // Height of the obstacle polyline (extrapolated beyond its ends) at x.
 double obstacle_height(const Geometry& geometry, double x);

@@ -12,6 +12,7 @@
 #include <array>
 
 #include "models/obstacle/eqsol.hpp"
+#include "models/obstacle/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
@@ -33,8 +34,9 @@ struct ForceSetup {
     std::array<double, 2> cg_x{}, cg_z{};                    // CGX(k), CGZ(k): CG - hitch
 };
 
+struct ForcesMemo;
 ForceSetup force_setup(const Vehicle& vehicle, const State& state,
-                       const std::array<double, support_slots>& rolling_resistance);
+                       const std::array<double, support_slots>& rolling_resistance, ForcesMemo* memo = nullptr);
 
 struct WheelForces {
     PerWheel<double> normal{};    // FN
@@ -54,10 +56,25 @@ struct ForcesResult {
     EqsolResult solver;
 };
 
+// What FORCES keeps from one position to the next (the crossing loop owns it): the sines and
+// cosines of the last slopes and beam angles (a wheel on a line element or flat ground keeps its
+// slope), and the last solve with everything it depended on. FORCES is a pure function of those
+// inputs, so where they are the same bits (the vehicle moving on flat ground) so is the result.
+struct ForcesMemo {
+    PerWheel<SinCosMemo> slope{};
+    std::array<SinCosMemo, support_slots> beam{};
+    bool valid = false;
+    ForceSetup setup{};
+    SmallVector x0{};
+    std::array<double, 6> scale{};
+    EqsolSettings settings{};
+    ForcesResult result{};
+};
+
 // FORCES: starting values and scaling as the listing, EQSOL, then CALFUN again at the returned
 // point. `xn` holds the previous position's solution on entry (warm start).
 ForcesResult forces(const Vehicle& vehicle, const State& state,
                     const std::array<double, support_slots>& rolling_resistance, const ForceUnknowns& xn,
-                    const EqsolSettings& settings);
+                    const EqsolSettings& settings, ForcesMemo* memo = nullptr);
 
 }  // namespace sweep::obstacle

@@ -10,6 +10,7 @@
 #include "models/obstacle/eqsol.hpp"
 #include "models/obstacle/geometry.hpp"
 #include "models/obstacle/options.hpp"
+#include "models/obstacle/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
@@ -22,8 +23,15 @@ struct MovebResult {
     bool passes_exhausted = false;
 };
 
+// The directions of the last position, kept by the crossing loop: where the pitch is the same
+// bits (flat ground, a flank), so are their cos and sin. Travel: the grade, the same all along.
+struct MovebMemo {
+    SinCosMemo travel, hitch;
+    std::array<SinCosMemo, 2> support_direction{}, beam_direction{}, limit_direction{}, spridler_direction{};
+};
+
 MovebResult moveb(const Vehicle& vehicle, const Geometry& geometry, State& state, double slope_rad,
-                  const Options& options, const EqsolSettings& settings);
+                  const Options& options, const EqsolSettings& settings, MovebMemo* memo = nullptr);
 
 // Trailer placement (MOVEB's tail; also used for the initial position's bogie tests): puts the
 // trailer support on hub profile 3 behind the hitch, sets THETA(2), the trailer CG, NW(3).
