@@ -145,6 +145,7 @@ void elements_of(HubProfile& hub, const Geometry& g, bool is_mound, bool is_flat
         }
         hub.line_slope[i] = -hub.d[i] / hub.e[i];
         hub.line_intercept[i] = -hub.f[i] / hub.e[i];
+        if (hub.a[i] != 1.0) hub.line_direction[i] = atn2(hub.d[i], -hub.e[i]);
     }
 }
 

@@ -10,7 +10,7 @@ namespace sweep::obstacle {
 
 double wheel1(const HubProfile& hub, const Geometry& g, int ih, double xw, double zw, bool angle_snap) {
     const double threshold = angle_snap ? angle_snap_rad : -1.0;
-    if (hub.a[ih] != 1.0) return snap(atn2(hub.d[ih], -hub.e[ih]), threshold);  // direction of the line
+    if (hub.a[ih] != 1.0) return snap(hub.line_direction[ih], threshold);  // direction of the line
     const double normal = snap(atn2(zw - g.oz[ih], xw - g.ox[ih]), threshold);  // corner -> centre
     return normal - 0.5 * units::pi;
 }
@@ -52,7 +52,7 @@ Placement wheel2(const HubProfile& hub, const Geometry& g, int max_element, doub
         }
         p.x_in = xp2;
         p.z_in = s * xp2 + t;
-        p.slope_rad = snap(atn2(hub.d[ih2], -hub.e[ih2]), threshold);
+        p.slope_rad = snap(hub.line_direction[ih2], threshold);
         return p;
     }
     // arc about corner ih2, radius R: bisection on the arc angle (runs clockwise from b to b - a)

@@ -33,6 +33,8 @@ struct HubProfile {
     std::array<double, elements> a{}, b{}, c{}, d{}, e{}, f{};
     // A line element (A = 0) as z = S x + T: S = -D/E, T = -F/E (the divisions WHEEL2/3 did per call)
     std::array<double, elements> line_slope{}, line_intercept{};
+    // ATN2(D, -E): the direction of a line (or point) element (A != 1), unsnapped; WHEEL1/2 took it per call
+    std::array<double, elements> line_direction{};
     double radius_in = 0.0;
     HubCase hub_case = HubCase::flat;
 };
