@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,30 @@ namespace sweep {
 
 using json = nlohmann::json;
 
+// An axis's values, shared by every copy of the axis (the study's and the run plan's): a
+// 10^6-value axis is one 16 MB array in memory, not one per copy. Immutable once built.
+class AxisValues {
+public:
+    AxisValues() : values_(std::make_shared<const std::vector<json>>()) {}
+    AxisValues(std::vector<json> values) : values_(std::make_shared<const std::vector<json>>(std::move(values))) {}  // NOLINT: implicit by design
+
+    std::size_t size() const noexcept { return values_->size(); }
+    bool empty() const noexcept { return values_->empty(); }
+    const json& operator[](std::size_t i) const { return (*values_)[i]; }
+    const json& front() const { return values_->front(); }
+    const json& back() const { return values_->back(); }
+    std::vector<json>::const_iterator begin() const { return values_->begin(); }
+    std::vector<json>::const_iterator end() const { return values_->end(); }
+    const std::vector<json>& all() const noexcept { return *values_; }
+    friend bool operator==(const AxisValues& a, const AxisValues& b) { return a.all() == b.all(); }
+
+private:
+    std::shared_ptr<const std::vector<json>> values_;
+};
+
 struct AxisParam {
     ParamPath path;
-    std::vector<json> values;
+    AxisValues values;
 };
 
 struct Axis {
