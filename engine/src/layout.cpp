@@ -90,6 +90,45 @@ void write_failures(const h5::File& file, std::vector<Failure> failures) {
     h5::write_string_rows(messages.id(), 0, message_data, file.path() + ": /failures/message");
 }
 
+namespace {
+
+constexpr std::uint64_t table_block_rows = 65536;
+
+// The table's C order is the run order, so a run of `count` indices along dimension `d`, with the
+// dimensions before it fixed and those after it whole, is `count * stride[d]` consecutive rows.
+// The tables are written in such slabs of at most about table_block_rows rows: memory stays flat.
+struct Slab {
+    std::uint64_t first_row, rows;
+    std::vector<hsize_t> start, count;
+};
+
+std::vector<Slab> slabs(const std::vector<hsize_t>& dims) {
+    const std::size_t n = dims.size();
+    std::vector<std::uint64_t> stride(n, 1);
+    for (std::size_t d = n - 1; d-- > 0;) stride[d] = stride[d + 1] * dims[d + 1];
+    std::size_t cut = 0;  // the first dimension whose stride fits a block
+    while (cut + 1 < n && stride[cut] > table_block_rows) ++cut;
+    const std::uint64_t per_index = stride[cut];
+    const std::uint64_t step = std::max<std::uint64_t>(1, table_block_rows / per_index);
+    const std::uint64_t total = stride[0] * dims[0];
+    std::vector<Slab> out;
+    for (std::uint64_t row = 0; row < total;) {
+        Slab slab{row, 0, std::vector<hsize_t>(n, 0), std::vector<hsize_t>(dims)};
+        for (std::size_t d = 0; d < cut; ++d) {
+            slab.start[d] = row / stride[d] % dims[d];
+            slab.count[d] = 1;
+        }
+        slab.start[cut] = row / per_index % dims[cut];
+        slab.count[cut] = std::min<std::uint64_t>(step, dims[cut] - slab.start[cut]);
+        slab.rows = slab.count[cut] * per_index;
+        row += slab.rows;
+        out.push_back(std::move(slab));
+    }
+    return out;
+}
+
+}  // namespace
+
 void write_tables(const h5::File& file, const Model& model, const RunPlan& plan, const Selection& selection) {
     if (!selection.whole() || plan.axes().empty()) return;
     for (const auto& axis : plan.axes()) if (!axis.numeric_single_param()) return;
@@ -105,25 +144,39 @@ void write_tables(const h5::File& file, const Model& model, const RunPlan& plan,
     for (const auto& axis : plan.axes()) {
         const auto& param = axis.params.front();
         dims.push_back(param.values.size());
+        h5::Handle scale = h5::create_column(group.id(), param.path.text(), h5::Type::f64, param.values.size(),
+                                             std::min<std::uint64_t>(param.values.size(), 4096), file.path());
         std::vector<double> values;
-        for (const auto& v : param.values) values.push_back(v.get<double>());
-        h5::Handle scale = h5::create_column(group.id(), param.path.text(), h5::Type::f64, values.size(), values.size(), file.path());
-        h5::write_rows(scale.id(), h5::Type::f64, 0, values.size(), values.data(), where);
+        for (std::uint64_t first = 0; first < param.values.size(); first += table_block_rows) {
+            const auto count = std::min<std::uint64_t>(table_block_rows, param.values.size() - first);
+            values.resize(count);
+            for (std::uint64_t k = 0; k < count; ++k) values[k] = param.values[first + k].get<double>();
+            h5::write_rows(scale.id(), h5::Type::f64, first, count, values.data(), where);
+        }
         const auto* decl = find_declaration(model, param.path);
         h5::write_attr(scale.id(), "units", decl ? decl->unit : std::string());
         h5::check(H5DSset_scale(scale.id(), param.path.text().c_str()), where + ": dimension scale " + param.path.text());
         scales.push_back(std::move(scale));
     }
+    const auto pieces = slabs(dims);
     h5::Handle runs = h5::open_group(file.id(), "runs", file.path());
+    std::vector<double> data;
     for (const auto& decl : model.outputs()) {
         if (decl.grid_name.empty() || decl.indexed) continue;
         h5::Handle column(H5Dopen2(runs.id(), decl.name.c_str(), H5P_DEFAULT), H5Dclose, where + ": opening /runs/" + decl.name);
-        const std::vector<double> data = h5::read_doubles(column.id(), where);
         h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "table space");
         h5::Handle dataset(H5Dcreate2(group.id(), decl.grid_name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
                                       H5P_DEFAULT),
                            H5Dclose, where + ": creating " + decl.grid_name);
-        h5::check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), where + ": writing");
+        for (const auto& slab : pieces) {
+            data.resize(slab.rows);
+            h5::read_rows(column.id(), h5::Type::f64, slab.first_row, slab.rows, data.data(), where + ": reading /runs/" + decl.name);
+            h5::check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, slab.start.data(), nullptr, slab.count.data(), nullptr),
+                      where + ": selecting a slab of " + decl.grid_name);
+            const hsize_t n[1] = {slab.rows};
+            h5::Handle memory(H5Screate_simple(1, n, nullptr), H5Sclose, "memory space");
+            h5::check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, memory.id(), space.id(), H5P_DEFAULT, data.data()), where + ": writing");
+        }
         h5::write_attr(dataset.id(), "units", decl.unit);
         h5::write_attr(dataset.id(), "description", decl.description + " (failed runs: NaN)");
         for (unsigned d = 0; d < scales.size(); ++d) {

@@ -97,6 +97,27 @@ class GridStudy(TempDirTest):
             self.assertEqual([d.label for d in peak.dims], ["", "", ""])
             self.assertEqual(list(peak.dims[1][0][()]), [100.0 * k for k in range(1, 9)])
 
+    def test_tables_of_a_grid_larger_than_one_write_block(self):
+        # 2 x 700 x 100 = 140 000 runs: the tables are written in slabs of <= 65 536 rows, here
+        # split inside the second dimension (655 + 45 of its indices per value of the first)
+        study = self.write_study("big.json", {
+            "name": "big-grid", "model": "oscillator", "base": {"t_end_s": 0.002, "dt_s": 0.001},
+            "outputs": {"series": False}, "limits": {"max_runs": 200000},
+            "axes": [{"param": "mass_kg", "values": [1.0, 2.0]},
+                     {"param": "stiffness_n_per_m", "linspace": {"start": 100, "stop": 800, "num": 700}},
+                     {"param": "x0_m", "linspace": {"start": 0.001, "stop": 0.1, "num": 100}}]})
+        out = self.path("big.h5")
+        run(["run", study, "-o", out, "-j", "2", "-q"], check=0)
+        with h5py.File(out, "r") as f:
+            peak = f["tables/oscillator/peak"]
+            self.assertEqual(peak.shape, (2, 700, 100))
+            runs = f["runs/peak_displacement_m"][()]
+            self.assertEqual(len(np.unique(runs)), len(runs))  # every run's value distinct: a misplaced slab shows
+            np.testing.assert_array_equal(peak[()].ravel(), runs)
+            np.testing.assert_array_equal(f["tables/oscillator/frequency"][()].ravel(), f["runs/natural_frequency_hz"][()])
+            np.testing.assert_array_equal(peak.dims[1][0][()], f["runs/stiffness_n_per_m"][()][:70000:100])
+            np.testing.assert_array_equal(peak.dims[2][0][()], f["runs/x0_m"][()][:100])
+
     def test_one_and_two_threads_are_bit_identical(self):
         study = self.write_study("grid.json", dict(GRID, base={"x0_m": 0.02, "modes": 2, "fail_above_stiffness": 650}))
         run(["run", study, "-o", self.path("j1.h5"), "-j", "1", "-q"], check=1)
