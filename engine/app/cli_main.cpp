@@ -1,11 +1,19 @@
 #include <iostream>
 
+#include <malloc.h>
+
 #include "cli.hpp"
 #include "sweep/error.hpp"
 
 namespace sweep::cli {
 
 int sweep_main(int argc, char** argv, const Registry& registry) {
+    // Freed memory stays with malloc for reuse instead of going back to the kernel: every HDF5 file
+    // opened callocs a ~0.5 MB metadata cache and every compressed chunk a ~0.25 MB zlib state, and
+    // each reuse of returned pages costs a page fault (several µs on a VM): ~900 of them in a
+    // 10^4-run study. The peak RSS does not change (the blocks are reused, not added).
+    mallopt(M_MMAP_THRESHOLD, 8 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     Context context{registry, {}};
     for (int i = 0; i < argc; ++i) context.command_line += (i ? " " : "") + std::string(argv[i]);
 
