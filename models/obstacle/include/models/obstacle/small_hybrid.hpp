@@ -149,6 +149,32 @@ algo_end:
     return -1.;
 }
 
+// Eigen's JacobiRotation::makeGivens(p, q) for real scalars (Jacobi.h, 3.4), statement for
+// statement, inline: Eigen's out-of-line copy was 7 % of the M151 table's time.
+inline Eigen::JacobiRotation<double> make_givens(double p, double q) {
+    double c, s;
+    if (q == 0.) {
+        c = p < 0. ? -1. : 1.;
+        s = 0.;
+    } else if (p == 0.) {
+        c = 0.;
+        s = q < 0. ? 1. : -1.;
+    } else if (std::abs(p) > std::abs(q)) {
+        const double t = q / p;
+        double u = std::sqrt(1. + t * t);
+        if (p < 0.) u = -u;
+        c = 1. / u;
+        s = -t * c;
+    } else {
+        const double t = p / q;
+        double u = std::sqrt(1. + t * t);
+        if (q < 0.) u = -u;
+        s = -1. / u;
+        c = -t * s;
+    }
+    return {c, s};
+}
+
 template <int N = Eigen::Dynamic>
 inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Rotations& w_givens, SmallVector& v,
                    SmallVector& w, bool* sing) {
@@ -162,7 +188,7 @@ inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Ro
     for (j = n - 2; j >= 0; --j) {
         w[j] = 0.;
         if (v[j] != 0.) {
-            givens.makeGivens(-v[n - 1], v[j]);
+            givens = make_givens(-v[n - 1], v[j]);
             v[n - 1] = givens.s() * v[j] + givens.c() * v[n - 1];
             v_givens[j] = givens;
             for (i = j; i < m; ++i) {
@@ -177,7 +203,7 @@ inline void r1updt(SmallMatrix& s, const SmallVector& u, Rotations& v_givens, Ro
     *sing = false;
     for (j = 0; j < n - 1; ++j) {
         if (w[j] != 0.) {
-            givens.makeGivens(-s(j, j), w[j]);
+            givens = make_givens(-s(j, j), w[j]);
             for (i = j; i < m; ++i) {
                 temp = givens.c() * s(j, i) + givens.s() * w[i];
                 w[i] = -givens.s() * s(j, i) + givens.c() * w[i];
