@@ -3,6 +3,7 @@
 #include <csignal>
 #include <optional>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli.hpp"
@@ -102,6 +103,17 @@ private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
+// This process's peak resident memory (VmHWM) in MiB, or a negative value where /proc has none.
+// Not getrusage: its ru_maxrss also counts the pages of the process that forked and exec'd us.
+double peak_memory_mib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+    }
+    return -1.0;
+}
+
 void run(const RunArgs& args, Context& context) {
     // From the start: a Ctrl-C during validation or journal set-up stops cleanly too (exit 3).
     g_interrupted = false;
@@ -196,7 +208,8 @@ void run(const RunArgs& args, Context& context) {
         std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
                   << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
                   << summary.threads << " threads -> " << out.string() << " (loading " << load_s << " s, validation " << validate_s
-                  << " s, writing the results file " << seconds_since(assembly_started) << " s)\n";
+                  << " s, writing the results file " << seconds_since(assembly_started) << " s; peak memory " << peak_memory_mib()
+                  << " MiB)\n";
     }
     if (summary.interrupted) context.exit_code = Exit::interrupted;
     else if (summary.failed > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;
