@@ -15,12 +15,13 @@ add_library(sweep_model_obstacle STATIC
 target_include_directories(sweep_model_obstacle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sweep_model_obstacle PUBLIC sweep_model_api Eigen3::Eigen PRIVATE sweep_warnings)
 target_compile_features(sweep_model_obstacle PUBLIC cxx_std_20)
-# The numerical sources: no errno from the math functions. sqrt becomes one instruction (no call
-# for the errno of a negative argument) and cos/sin/atan are pure to the optimizer; values are
-# unchanged (-ffast-math, FMA contraction or reassociation would change them: not used).
+# The numerical sources: no errno from the math functions (sqrt becomes one instruction, no call
+# for the errno of a negative argument; cos/sin/atan are pure to the optimizer), and copy loops
+# stay loops (-fno-tree-loop-distribute-patterns: the solver's copies of 3-6 doubles were memcpy
+# calls). Neither changes a value (-ffast-math, FMA contraction or reassociation would: not used).
 set_source_files_properties(src/obgeom.cpp src/wheel.cpp src/clear.cpp src/forces.cpp src/moveb.cpp src/trailer.cpp
                             src/initial_position.cpp src/crossing.cpp
-                            PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-tree-loop-distribute-patterns")
 
 # The NRMM table text writer, `sweep interp` and the obs78b-terrain importer live in table/ (another
 # engineer's library target sweep_obstacle_table); hook them in when present.

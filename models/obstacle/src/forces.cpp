@@ -3,7 +3,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "models/obstacle/forces.hpp"
 
@@ -39,9 +38,18 @@ ScalePower ifix_power_of_ten(double a) {
     return {exponent, std::nan("")};                  // scale: pow(10, exponent) where needed
 }
 
-template <class T, std::size_t N>
-bool same_bits(const std::array<T, N>& a, const std::array<T, N>& b) {
-    return std::memcmp(a.data(), b.data(), sizeof(T) * N) == 0;
+bool same_bits(const double* a, const double* b, std::size_t n) {
+    bool same = true;
+    for (std::size_t i = 0; i < n; ++i) same &= same_bits(a[i], b[i]);
+    return same;
+}
+template <std::size_t N>
+bool same_bits(const std::array<double, N>& a, const std::array<double, N>& b) {
+    return same_bits(a.data(), b.data(), N);
+}
+template <std::size_t N>
+bool same_bits(const std::array<std::array<double, 2>, N>& a, const std::array<std::array<double, 2>, N>& b) {
+    return same_bits(a[0].data(), b[0].data(), 2 * N);
 }
 
 // Every input of a FORCES solve, bit for bit (the sines and cosines follow from the angles).
@@ -53,7 +61,7 @@ bool same_solve(const ForcesMemo& m, const ForceSetup& f, const SmallVector& x0,
            same_bits(p.slope, f.slope) && same_bits(p.beam_to_horizontal, f.beam_to_horizontal) &&
            same_bits(p.x_arm, f.x_arm) && same_bits(p.z_arm, f.z_arm) && same_bits(p.cg_x, f.cg_x) &&
            same_bits(p.cg_z, f.cg_z) && same_bits(m.scale, scale) && m.x0.size() == x0.size() &&
-           std::memcmp(m.x0.data(), x0.data(), sizeof(double) * static_cast<std::size_t>(x0.size())) == 0 &&
+           same_bits(m.x0.data(), x0.data(), static_cast<std::size_t>(x0.size())) &&
            same_bits(q.dstep, e.dstep) && same_bits(q.dmax, e.dmax) && same_bits(q.acc, e.acc) &&
            q.maxfun == e.maxfun && q.cauchy_first_step == e.cauchy_first_step;
 }
