@@ -84,7 +84,7 @@ inline double stable_norm(const double* v, Eigen::Index runtime_n) {
         } else {
             sum = e[0];
         }
-        ssq += sum;
+        ssq = sum;  // Eigen: ssq += sum from 0, and 0 + sum has the bits of sum (a sum of squares: +0, > 0 or NaN)
     }
     return scale * std::sqrt(ssq);
 }
