@@ -7,6 +7,9 @@
 
 namespace sweep::h5 {
 
+// Level 1: a third to half the time of level 4 on results columns, for files 3-5 % larger.
+constexpr int deflate_level = 1;
+
 Handle::Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
     if (id < 0) throw OutputError("HDF5: " + what + " failed");
 }
@@ -195,7 +198,7 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
     } else {
         if (compress) {
             check(H5Pset_shuffle(dcpl.id()), file + ": shuffle filter");
-            check(H5Pset_deflate(dcpl.id(), 4), file + ": deflate filter");
+            check(H5Pset_deflate(dcpl.id(), deflate_level), file + ": deflate filter");
         }
         // Rows nobody wrote read back as NaN (outputs) or 2 = not run (status) via the caller's fill.
         if (type == Type::f64) {
