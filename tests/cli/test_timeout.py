@@ -127,8 +127,9 @@ class TrainTimeout(TempDirTest):
 
 
 class ObstacleTimeout(TempDirTest):
-    """The obstacle model polls the deadline per position: a 2e6 in wide mound (about 200000
-    positions, 0.5 s) is stopped by a 0.1 s budget; the 29.88 in mounds (1 ms) finish."""
+    """The obstacle model polls the deadline per position: a 2e6 in wide mound (200000 positions
+    before the position cap, about 90 ms in Release since the flat top's positions reuse their
+    FORCES solve) is stopped by a 30 ms budget; the 29.88 in mounds (0.5 ms) finish."""
 
     def test_wide_mound_times_out(self):
         shutil.copy(os.path.join(SOURCE_DIR, "configs", "vehicles", "m151.json"), self.dir)
@@ -137,7 +138,7 @@ class ObstacleTimeout(TempDirTest):
                  "axes": [{"param": "obstacle.width_in", "values": [29.88, 2e6, 29.88]}]}
         path = self.write_study("obstacle.json", study)
         out = self.path("obstacle.h5")
-        r = run(["run", path, "-o", out, "-j", "2", "--quiet", "--time-budget", "0.1"], binary=SWEEP)
+        r = run(["run", path, "-o", out, "-j", "2", "--quiet", "--time-budget", "0.03"], binary=SWEEP)
         self.assertEqual(r.returncode, 1, r.stderr)
         status, failures, columns = read_runs(out)
         self.assertEqual(status, [0, 1, 0])
