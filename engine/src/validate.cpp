@@ -168,6 +168,41 @@ std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& r
     throw FileInputError(study.file.string(), "/model", message);
 }
 
+namespace {
+
+// Runs `chunk(begin, end, go_on)` over values 1..n-1 on the arena's threads. `chunk` checks its
+// values in order while go_on(k) says to and throws at the first bad one. The exception rethrown
+// is the lowest value's, as a serial loop would find it, whatever the threads or their timing.
+template <class Chunk>
+void check_in_parallel(tbb::task_arena& arena, std::size_t n, Chunk&& chunk) {
+    std::mutex mutex;
+    std::size_t failed_at = n;
+    std::exception_ptr failure;
+    std::atomic<std::size_t> lowest_failure{n};
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(1, std::max<std::size_t>(n, 1), 16), [&](const auto& range) {
+            std::size_t current = range.begin();
+            auto go_on = [&](std::size_t k) {
+                current = k;
+                return k < lowest_failure.load();  // values past a known failure need no check
+            };
+            try {
+                chunk(range.begin(), range.end(), go_on);
+            } catch (...) {
+                std::lock_guard lock(mutex);
+                if (current < failed_at) {
+                    failed_at = current;
+                    failure = std::current_exception();
+                    lowest_failure.store(current);
+                }
+            }
+        });
+    });
+    if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
 std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan) {
     std::uint64_t columns = 4;  // run_id, point_hash, status, wall_s
     for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
@@ -249,39 +284,20 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
         for (std::size_t a = 0; a < study.axes.size(); ++a) {
             const auto& axis = study.axes[a];
             const std::size_t n = std::min(axis.size(), options.max_checked_values_per_axis);
-            // Values checked in parallel, each chunk on its own copy of the first run's input;
-            // the error reported is the lowest value's, as a serial loop would find it.
-            std::mutex mutex;
-            std::size_t failed_at = n;
-            std::exception_ptr failure;
-            std::atomic<std::size_t> lowest_failure{n};
-            arena.execute([&] {
-                tbb::parallel_for(tbb::blocked_range<std::size_t>(1, std::max<std::size_t>(n, 1), 16), [&](const auto& range) {
-                    json input;
-                    if (plan.leaves_disjoint()) input = first;
-                    for (std::size_t k = range.begin(); k < range.end() && k < lowest_failure.load(); ++k) {
-                        try {
-                            if (plan.leaves_disjoint()) {
-                                assign_checked(axis, k, input);  // the other axes' leaves stay at their first values
-                            } else {
-                                input = study.base;
-                                for (std::size_t b = 0; b < study.axes.size(); ++b)
-                                    assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
-                            }
-                            model_check(input, &axis, k);
-                        } catch (...) {
-                            std::lock_guard lock(mutex);
-                            if (k < failed_at) {
-                                failed_at = k;
-                                failure = std::current_exception();
-                                lowest_failure.store(k);
-                            }
-                            return;
-                        }
+            check_in_parallel(arena, n, [&](std::size_t begin, std::size_t end, auto&& go_on) {
+                json input;
+                if (plan.leaves_disjoint()) input = first;
+                for (std::size_t k = begin; k < end && go_on(k); ++k) {
+                    if (plan.leaves_disjoint()) {
+                        assign_checked(axis, k, input);  // the other axes' leaves stay at their first values
+                    } else {
+                        input = study.base;
+                        for (std::size_t b = 0; b < study.axes.size(); ++b)
+                            assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
                     }
-                });
+                    model_check(input, &axis, k);
+                }
             });
-            if (failure) std::rethrow_exception(failure);
         }
         return plan;
     } catch (const InputError& e) {

@@ -166,7 +166,8 @@ public:
 
     // Full validation of one complete model input (cross-field rules included). Throws InputError
     // with a pointer relative to `input` (e.g. "/cars/2/weight_kips") and a message naming the
-    // expected type or range. Must not run the physics.
+    // expected type or range. Must not run the physics. Called from several threads at once
+    // (the validator checks an axis's values in parallel), like run().
     virtual void check(const json& input) const = 0;
 
     // Run once. Pure: no global state, safe to call concurrently from many threads. Bad input found
