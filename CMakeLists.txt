@@ -12,7 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+# HDF5 linked statically: the shared libhdf5 brings 34 more shared libraries (curl, gnutls, krb5,
+# ldap, ... for its remote drivers) whose loading took ~11 ms of every sweep process's start.
+option(SWEEP_HDF5_STATIC "Link HDF5 statically (faster process start)" ON)
+set(HDF5_USE_STATIC_LIBRARIES ${SWEEP_HDF5_STATIC})
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+if(SWEEP_HDF5_STATIC)
+  add_link_options(LINKER:--as-needed)  # what FindHDF5 lists for the drivers we never call stays out
+endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

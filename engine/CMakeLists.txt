@@ -34,5 +34,5 @@ add_library(sweep_engine STATIC
 add_dependencies(sweep_engine sweep_build_info)
 target_include_directories(sweep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sweep_engine PUBLIC sweep_model_api TBB::tbb Threads::Threads
-                      PRIVATE HDF5::HDF5 ${HDF5_HL_LIBRARIES} sweep_warnings)
+                      PRIVATE ${HDF5_HL_LIBRARIES} HDF5::HDF5 sweep_warnings)  # hl first: static archives resolve left to right
 target_compile_features(sweep_engine PUBLIC cxx_std_20)
