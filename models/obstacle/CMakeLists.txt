@@ -18,10 +18,11 @@ target_compile_features(sweep_model_obstacle PUBLIC cxx_std_20)
 # The numerical sources: no errno from the math functions (sqrt becomes one instruction, no call
 # for the errno of a negative argument; cos/sin/atan are pure to the optimizer), and copy loops
 # stay loops (-fno-tree-loop-distribute-patterns: the solver's copies of 3-6 doubles were memcpy
-# calls). Neither changes a value (-ffast-math, FMA contraction or reassociation would: not used).
+# calls; a GCC flag: clang, the fuzz build's compiler, has no such pass to turn off). Neither changes
+# a value (-ffast-math, FMA contraction or reassociation would: not used).
 set_source_files_properties(src/obgeom.cpp src/wheel.cpp src/clear.cpp src/forces.cpp src/moveb.cpp src/trailer.cpp
                             src/initial_position.cpp src/crossing.cpp
-                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-tree-loop-distribute-patterns")
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;$<$<CXX_COMPILER_ID:GNU>:-fno-tree-loop-distribute-patterns>")
 
 # The NRMM table text writer, `sweep interp` and the obs78b-terrain importer live in table/ (another
 # engineer's library target sweep_obstacle_table); hook them in when present.
