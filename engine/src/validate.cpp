@@ -6,15 +6,14 @@
 #include <mutex>
 #include <map>
 #include <set>
+#include <thread>
+#include <vector>
 
 #include "sweep/error.hpp"
 #include "sweep/input.hpp"
 #include "sweep/parameter_builder.hpp"
 #include "sweep/runner.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 namespace sweep {
 namespace {
@@ -170,24 +169,30 @@ std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& r
 
 namespace {
 
-// Runs `chunk(begin, end, go_on)` over values 1..n-1 on the arena's threads. `chunk` checks its
-// values in order while go_on(k) says to and throws at the first bad one. The exception rethrown
-// is the lowest value's, as a serial loop would find it, whatever the threads or their timing.
+// Runs `chunk(begin, end, go_on)` over values 1..n-1, in chunks of 16 claimed by `threads`
+// threads. `chunk` checks its values in order while go_on(k) says to and throws at the first bad
+// one. The exception rethrown is the lowest value's, as a serial loop would find it, whatever the
+// threads or their timing. Plain threads for this one-off section: ThreadSanitizer sees them whole
+// (TBB's partitioner, inlined here, reports races with the uninstrumented libtbb).
 template <class Chunk>
-void check_in_parallel(tbb::task_arena& arena, std::size_t n, Chunk&& chunk) {
+void check_in_parallel(unsigned threads, std::size_t n, Chunk&& chunk) {
+    constexpr std::size_t chunk_size = 16;
     std::mutex mutex;
     std::size_t failed_at = n;
     std::exception_ptr failure;
     std::atomic<std::size_t> lowest_failure{n};
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(1, std::max<std::size_t>(n, 1), 16), [&](const auto& range) {
-            std::size_t current = range.begin();
+    std::atomic<std::size_t> next{1};
+    auto work = [&] {
+        for (;;) {
+            const std::size_t begin = next.fetch_add(chunk_size);
+            if (begin >= n || begin >= lowest_failure.load()) return;
+            std::size_t current = begin;
             auto go_on = [&](std::size_t k) {
                 current = k;
                 return k < lowest_failure.load();  // values past a known failure need no check
             };
             try {
-                chunk(range.begin(), range.end(), go_on);
+                chunk(begin, std::min(n, begin + chunk_size), go_on);
             } catch (...) {
                 std::lock_guard lock(mutex);
                 if (current < failed_at) {
@@ -196,8 +201,13 @@ void check_in_parallel(tbb::task_arena& arena, std::size_t n, Chunk&& chunk) {
                     lowest_failure.store(current);
                 }
             }
-        });
-    });
+        }
+    };
+    const std::size_t chunks = n > 1 ? (n - 2) / chunk_size + 1 : 0;
+    std::vector<std::thread> helpers;
+    for (std::size_t t = 1; t < std::min<std::size_t>(threads, chunks); ++t) helpers.emplace_back(work);
+    work();
+    for (auto& helper : helpers) helper.join();
     if (failure) std::rethrow_exception(failure);
 }
 
@@ -280,11 +290,11 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
         for (const auto& axis : study.axes) assign_checked(axis, 0, first);
         model_check(first, nullptr, 0);
         const auto first_indices = plan.indices(0);
-        tbb::task_arena arena(static_cast<int>(resolve_threads(options.threads)));
+        const unsigned threads = resolve_threads(options.threads);
         for (std::size_t a = 0; a < study.axes.size(); ++a) {
             const auto& axis = study.axes[a];
             const std::size_t n = std::min(axis.size(), options.max_checked_values_per_axis);
-            check_in_parallel(arena, n, [&](std::size_t begin, std::size_t end, auto&& go_on) {
+            check_in_parallel(threads, n, [&](std::size_t begin, std::size_t end, auto&& go_on) {
                 json input;
                 if (plan.leaves_disjoint()) input = first;
                 for (std::size_t k = begin; k < end && go_on(k); ++k) {
