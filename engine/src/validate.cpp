@@ -177,8 +177,7 @@ namespace {
 template <class Chunk>
 void check_in_parallel(unsigned threads, std::size_t n, Chunk&& chunk) {
     constexpr std::size_t chunk_size = 16;
-    std::mutex mutex;
-    std::size_t failed_at = n;
+    std::mutex mutex;  // guards `failure` and the stores to lowest_failure
     std::exception_ptr failure;
     std::atomic<std::size_t> lowest_failure{n};
     std::atomic<std::size_t> next{1};
@@ -195,8 +194,7 @@ void check_in_parallel(unsigned threads, std::size_t n, Chunk&& chunk) {
                 chunk(begin, std::min(n, begin + chunk_size), go_on);
             } catch (...) {
                 std::lock_guard lock(mutex);
-                if (current < failed_at) {
-                    failed_at = current;
+                if (current < lowest_failure.load()) {
                     failure = std::current_exception();
                     lowest_failure.store(current);
                 }
