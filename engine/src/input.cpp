@@ -29,6 +29,18 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
+// Equality with the cheap tests first: models check every object's keys against their known names
+// every run, and most pairs differ in length or first letter.
+bool same_name(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && (a.empty() || a[0] == b[0]) && a == b;
+}
+
+bool needs_escape(std::string_view token) {
+    for (char c : token)
+        if (c == '~' || c == '/') return true;
+    return false;
+}
+
 }  // namespace
 
 bool Range::contains(double v) const {
@@ -78,6 +90,7 @@ std::string json_type_name(const nlohmann::json& value) {
 }
 
 std::string escape_pointer_token(std::string_view token) {
+    if (!needs_escape(token)) return std::string(token);
     std::string out;
     for (char c : token) {
         if (c == '~') out += "~0";
@@ -103,15 +116,16 @@ std::optional<std::string> did_you_mean(std::string_view word, const std::vector
 InputView::InputView(const nlohmann::json& value, std::string pointer)
     : value_(&value), pointer_(std::move(pointer)) {}
 
+// Built for every nested object a model reads (each run), so one allocation on the common path.
 std::string InputView::pointer_to(std::string_view key) const {
-    return pointer_ + "/" + escape_pointer_token(key);
+    std::string out;
+    out.reserve(pointer_.size() + 1 + key.size());
+    out.append(pointer_).append(1, '/');
+    if (!needs_escape(key)) return out.append(key);
+    return out.append(escape_pointer_token(key));
 }
 
-bool InputView::has(std::string_view key) const {
-    if (!value_->is_object()) return false;
-    const auto it = value_->find(key);
-    return it != value_->end() && !it->is_null();
-}
+bool InputView::has(std::string_view key) const { return present(key) != nullptr; }
 
 void InputView::fail(std::string_view key, const std::string& message) const {
     throw InputError(pointer_to(key), message);
@@ -200,12 +214,21 @@ std::string InputView::choice(std::string_view key, const std::vector<std::strin
     return s;
 }
 
+// The optional fields look the key up once (not has() and then number()): models read them every run.
+const nlohmann::json* InputView::present(std::string_view key) const {
+    if (!value_->is_object()) return nullptr;
+    const auto it = value_->find(key);
+    return it == value_->end() || it->is_null() ? nullptr : &*it;
+}
+
 double InputView::number_or(std::string_view key, double fallback, const Range& range) const {
-    return has(key) ? number(key, range) : fallback;
+    const nlohmann::json* v = present(key);
+    return v ? checked_number(*v, [&] { return pointer_to(key); }, range) : fallback;
 }
 
 long long InputView::integer_or(std::string_view key, long long fallback, const Range& range) const {
-    return has(key) ? integer(key, range) : fallback;
+    const nlohmann::json* v = present(key);
+    return v ? checked_integer(*v, [&] { return pointer_to(key); }, range) : fallback;
 }
 
 bool InputView::boolean_or(std::string_view key, bool fallback) const {
@@ -254,7 +277,7 @@ double InputView::as_number(const Range& range) const {
 void InputView::only(const std::vector<std::string_view>& known) const {
     if (!value_->is_object()) throw InputError(pointer_, "expected an object, got " + json_type_name(*value_));
     for (const auto& [key, unused] : value_->items()) {
-        if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+        if (std::any_of(known.begin(), known.end(), [&](std::string_view name) { return same_name(name, key); })) continue;
         std::vector<std::string> candidates(known.begin(), known.end());
         std::string message = "unknown field " + quote(key);
         if (auto guess = did_you_mean(key, candidates)) message += " (did you mean " + quote(*guess) + "?)";

@@ -54,3 +54,22 @@ TEST(DidYouMean, SuggestsOnlyCloseWords) {
     EXPECT_EQ(sweep::did_you_mean("hieght_in", {"height_in", "width_in"}).value_or(""), "height_in");
     EXPECT_FALSE(sweep::did_you_mean("completely_else", {"height_in", "width_in"}).has_value());
 }
+
+TEST(InputView, OnlyTellsNamesOfOneLengthAndFirstLetterApart) {
+    const json j = {{"mass_lb", 1.0}, {"mass_in", 2.0}, {"", 3.0}};
+    const InputView in(j, "/car");
+    EXPECT_NO_THROW(in.only({"mass_in", "mass_lb", ""}));
+    EXPECT_EQ(error_of([&] { in.only({"mass_lb", "mast_in", ""}); }),
+              "/car/mass_in: unknown field \"mass_in\" (did you mean \"mast_in\"?)");
+    EXPECT_EQ(error_of([&] { in.only({"mass_lb", "mass_in"}); }), "/car/: unknown field \"\"");
+}
+
+TEST(InputView, PointersEscapeTildeAndSlash) {
+    const json j = {{"a/b", {{"c~d", {{"x", -1.0}}}}}, {"plain", {{"x", "text"}}}};
+    const InputView in(j, "/base");
+    EXPECT_EQ(error_of([&] { in.object("a/b").object("c~d").number("x", {.min = 0.0}); }),
+              "/base/a~1b/c~0d/x: value -1 out of range (expected a number >= 0)");
+    EXPECT_EQ(error_of([&] { in.object("plain").number_or("x", 1.0); }), "/base/plain/x: expected a number, got a string");
+    EXPECT_EQ(in.object("plain").number_or("absent", 1.5), 1.5);
+    EXPECT_EQ(in.object("plain").integer_or("absent", 4), 4);
+}

@@ -68,6 +68,7 @@ public:
 private:
     template <class Expected>
     const nlohmann::json& field(std::string_view key, Expected&& expected) const;
+    const nlohmann::json* present(std::string_view key) const;  // the value, or nullptr when absent or null
 
     const nlohmann::json* value_;
     std::string pointer_;
