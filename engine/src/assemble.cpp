@@ -185,9 +185,13 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
         if (!schema.count(name)) schema.emplace(name, ColumnSchema{name, spec.type, spec.units, spec.role, spec.description});
     }
 
+    // The parts hold the same cells uncompressed: their size bounds the new file's.
+    std::uint64_t parts_bytes = 0;
+    for (const auto& part : parts) parts_bytes += fs::file_size(part.path);
     layout::AtomicFile atomic(out);
     {
-        h5::File file = h5::File::create(atomic.temp().string());
+        h5::File file = h5::File::create(atomic.temp().string(), parts_bytes < h5::in_memory_limit_bytes ? h5::Build::in_memory
+                                                                                                       : h5::Build::on_disk);
         const std::string where = file.path();
         h5::Handle runs = layout::write_header(file, study, model, plan, selection, selection.rows(), true, provenance);
         std::map<std::string, h5::Handle> targets;

@@ -69,15 +69,25 @@ Handle string_type() {
     return type;
 }
 
-File File::create(const std::string& path) {
+File File::create(const std::string& path, Build build) {
     silence_errors();
     File file;
     file.path_ = path;
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
     // HDF5 1.10 format: readable by every h5py in the field.
     check(H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V18, H5F_LIBVER_V110), path + ": library version bounds");
+    // 1 MiB growth steps; backing store on: the image goes to `path` when the file is closed
+    if (build == Build::in_memory) check(H5Pset_fapl_core(fapl.id(), 1 << 20, 1), path + ": in-memory file driver");
     file.handle_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), H5Fclose, "creating " + path);
     return file;
+}
+
+void File::close() {
+    try {
+        handle_.close();
+    } catch (const OutputError&) {
+        throw OutputError(path_ + ": writing or closing the HDF5 file failed (is the disk full or the folder read-only?)");
+    }
 }
 
 File File::open_read(const std::string& path) {

@@ -41,13 +41,19 @@ enum class Type { f64, i64, u64, i8, str };
 hid_t native(Type type);  // H5T_NATIVE_* (a string type is made per use)
 Handle string_type();     // variable-length UTF-8 string
 
+// Small files are built in memory (HDF5's core driver) and written with one write at close():
+// the default driver's hundreds of small metadata writes were a third of the time to write a
+// 10^4-run results file. The caller bounds the memory: only files it expects to be small.
+inline constexpr std::uint64_t in_memory_limit_bytes = 8ull << 20;
+enum class Build { on_disk, in_memory };
+
 class File {
 public:
-    static File create(const std::string& path);     // truncates
+    static File create(const std::string& path, Build build = Build::on_disk);  // truncates
     static File open_read(const std::string& path);
     const std::string& path() const noexcept { return path_; }
     hid_t id() const noexcept { return handle_.id(); }
-    void close() { handle_.close(); }
+    void close();  // an error here (the in-memory image is written now) names the file
 
 private:
     std::string path_;

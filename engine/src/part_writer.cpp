@@ -114,9 +114,13 @@ void write_part(const fs::path& path, const Study& study, const Model& model, co
         if (r.status == RunStatus::failed) failures.emplace_back(r.run_id, std::string(to_string(r.result.outcome)), r.result.message);
     }
 
+    std::uint64_t cells_bytes = static_cast<std::uint64_t>(n) * specs.size() * sizeof(double);
+    for (const auto& r : records)
+        for (const auto& s : r.result.series) cells_bytes += s.values.size() * sizeof(double);
     layout::AtomicFile atomic(path);
     {
-        h5::File file = h5::File::create(atomic.temp().string());
+        h5::File file = h5::File::create(atomic.temp().string(), cells_bytes < h5::in_memory_limit_bytes ? h5::Build::in_memory
+                                                                                                       : h5::Build::on_disk);
         h5::Handle runs = layout::write_header(file, study, model, plan, selection, n, fill_selection, provenance);
         for (const auto& spec : specs) {
             const std::vector<double>* out = spec.source == columns::Source::output ? &values[slot.at({spec.output, spec.index})] : nullptr;

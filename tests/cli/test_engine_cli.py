@@ -99,7 +99,9 @@ class GridStudy(TempDirTest):
 
     def test_tables_of_a_grid_larger_than_one_write_block(self):
         # 2 x 700 x 100 = 140 000 runs: the tables are written in slabs of <= 65 536 rows, here
-        # split inside the second dimension (655 + 45 of its indices per value of the first)
+        # split inside the second dimension (655 + 45 of its indices per value of the first). Its
+        # journal (~11 MB) is over h5::in_memory_limit_bytes: the results file is written on disk,
+        # where the small studies of the other tests are built in memory.
         study = self.write_study("big.json", {
             "name": "big-grid", "model": "oscillator", "base": {"t_end_s": 0.002, "dt_s": 0.001},
             "outputs": {"series": False}, "limits": {"max_runs": 200000},
