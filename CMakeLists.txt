@@ -17,6 +17,7 @@ find_package(TBB REQUIRED)
 option(SWEEP_HDF5_STATIC "Link HDF5 statically (faster process start)" ON)
 set(HDF5_USE_STATIC_LIBRARIES ${SWEEP_HDF5_STATIC})
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(ZLIB REQUIRED)  # the results files' chunks are deflated by the engine itself (chunk_compressor)
 if(SWEEP_HDF5_STATIC)
   add_link_options(LINKER:--as-needed)  # what FindHDF5 lists for the drivers we never call stays out
 endif()

@@ -28,11 +28,11 @@ add_custom_target(sweep_build_info
 # sweep_engine: studies, plans, validation, the runner and the results files. Knows no model.
 add_library(sweep_engine STATIC
   src/json_path.cpp src/axes.cpp src/study_json.cpp src/hash.cpp src/validate.cpp
-  src/h5.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/journal.cpp src/h5_reader.cpp
+  src/h5.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/journal.cpp src/h5_reader.cpp
   src/study_io.cpp src/sampling.cpp src/runner.cpp src/provenance.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(sweep_engine sweep_build_info)
 target_include_directories(sweep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(sweep_engine PUBLIC sweep_model_api TBB::tbb Threads::Threads
-                      PRIVATE ${HDF5_HL_LIBRARIES} HDF5::HDF5 sweep_warnings)  # hl first: static archives resolve left to right
+                      PRIVATE ${HDF5_HL_LIBRARIES} HDF5::HDF5 ZLIB::ZLIB sweep_warnings)  # hl first: static archives resolve left to right
 target_compile_features(sweep_engine PUBLIC cxx_std_20)

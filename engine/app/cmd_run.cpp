@@ -200,7 +200,7 @@ void run(const RunArgs& args, Context& context) {
         report.not_run = summary.not_run;
     } else {
         if (journal->sessions() > 1) provenance["sessions"] = canonical_dump(journal->session_provenance());
-        report = assemble(journal->batches(), out, study, *model, plan, selection, provenance, {.allow_missing = true});
+        report = assemble(journal->batches(), out, study, *model, plan, selection, provenance, {.allow_missing = true, .threads = summary.threads});
         journal->remove();
     }
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <variant>
 
+#include "chunk_compressor.hpp"
 #include "columns.hpp"
 #include "layout.hpp"
 #include "sweep/results.hpp"
@@ -195,6 +196,8 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
         const std::string where = file.path();
         h5::Handle runs = layout::write_header(file, study, model, plan, selection, selection.rows(), true, provenance);
         std::map<std::string, h5::Handle> targets;
+        std::optional<h5::ChunkCompressor> compressor;  // after targets: stopped before they close
+        if (options.threads > 1) compressor.emplace();
         for (const auto& [name, column] : schema) {
             targets[name] = h5::create_column(runs.id(), name, column.type, selection.rows(), block_rows, where);
             h5::write_attr(targets[name].id(), "units", column.units);
@@ -278,6 +281,7 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
                     [&](auto& values) {
                         using T = typename std::decay_t<decltype(values)>::value_type;
                         if constexpr (std::is_same_v<T, std::string>) h5::write_string_rows(targets.at(name).id(), first, values, what);
+                        else if (compressor) compressor->write(targets.at(name).id(), column.type, first, count, values.data(), what);
                         else h5::write_rows(targets.at(name).id(), column.type, first, count, values.data(), what);
                     },
                     buffer);
@@ -344,6 +348,7 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
                 layout::write_attrs(one.id(), parts[k].provenance);
             }
         }
+        if (compressor) compressor->finish();
         targets.clear();
         runs.close();
         layout::write_tables(file, model, plan, selection);

@@ -7,9 +7,6 @@
 
 namespace sweep::h5 {
 
-// Level 1: a third to half the time of level 4 on results columns, for files 3-5 % larger.
-constexpr int deflate_level = 1;
-
 Handle::Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
     if (id < 0) throw OutputError("HDF5: " + what + " failed");
 }

@@ -71,6 +71,9 @@ void write_attr(hid_t object, const std::string& name, std::int64_t value);
 std::string read_attr_string(hid_t object, const std::string& name);  // "" when missing
 std::optional<double> read_attr_number(hid_t object, const std::string& name);
 
+// Level 1: a third to half the time of level 4 on results columns, for files 3-5 % larger.
+inline constexpr int deflate_level = 1;
+
 // 1-D chunked, shuffled, deflated dataset of fixed length (or unlimited when length is SIZE_MAX).
 // Without `compress` (journal batches: written once, read once, deleted) there is no filter at all.
 Handle create_column(hid_t parent, const std::string& name, Type type, std::uint64_t length, std::uint64_t chunk,

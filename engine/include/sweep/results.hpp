@@ -50,6 +50,7 @@ void write_part(const std::filesystem::path& path, const Study& study, const Mod
 struct AssembleOptions {
     bool allow_missing = false;         // runs in no part become "not run" rows instead of an error
     bool keep_part_provenance = false;  // /provenance/parts/<k>: each part's provenance (merge)
+    unsigned threads = 1;               // >= 2: the columns' chunks are compressed on a second thread
 };
 
 struct AssembleReport {
