@@ -120,6 +120,30 @@ class GridStudy(TempDirTest):
             np.testing.assert_array_equal(peak.dims[1][0][()], f["runs/stiffness_n_per_m"][()][:70000:100])
             np.testing.assert_array_equal(peak.dims[2][0][()], f["runs/x0_m"][()][:100])
 
+    def test_two_threads_store_the_chunks_hdf5_would(self):
+        # at -j2 the engine shuffles and deflates the columns' chunks itself (chunk_compressor):
+        # the stored bytes, edge chunk included (5000 = 4096 + 904 rows), must be HDF5's own
+        study = self.write_study("chunks.json", {
+            "name": "chunks", "model": "oscillator", "base": {"t_end_s": 0.002, "dt_s": 0.001},
+            "outputs": {"series": False},
+            "axes": [{"param": "stiffness_n_per_m", "linspace": {"start": 100, "stop": 800, "num": 1000}},
+                     {"param": "mass_kg", "values": [1.0, 1.5, 2.0, 2.5, 3.0]}]})
+        run(["run", study, "-o", self.path("c1.h5"), "-j", "1", "-q"], check=0)
+        run(["run", study, "-o", self.path("c2.h5"), "-j", "2", "-q"], check=0)
+        compared = 0
+        with h5py.File(self.path("c1.h5"), "r") as a, h5py.File(self.path("c2.h5"), "r") as b:
+            for name, da in a["runs"].items():
+                if da.attrs["role"] == "timing" or da.dtype.kind == "O":
+                    continue
+                db = b["runs"][name]
+                self.assertEqual(da.chunks, (4096,), name)
+                self.assertEqual(da.id.get_num_chunks(), 2, name)
+                for k in range(2):
+                    offset = da.id.get_chunk_info(k).chunk_offset
+                    self.assertEqual(da.id.read_direct_chunk(offset), db.id.read_direct_chunk(offset), f"{name} chunk {k}")
+                    compared += 1
+        self.assertGreaterEqual(compared, 12)
+
     def test_one_and_two_threads_are_bit_identical(self):
         study = self.write_study("grid.json", dict(GRID, base={"x0_m": 0.02, "modes": 2, "fail_above_stiffness": 650}))
         run(["run", study, "-o", self.path("j1.h5"), "-j", "1", "-q"], check=1)
