@@ -195,8 +195,11 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
     hsize_t maxdims[1] = {unlimited ? H5S_UNLIMITED : length};
     Handle space(H5Screate_simple(1, dims, maxdims), H5Sclose, "dataspace");
     Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset creation list");
+    // A journal batch (no compression, every row written) is one contiguous block: no chunk index
+    // to build and to look up again, no fill. The assembly opens every batch's every column.
+    const bool contiguous = !compress && !unlimited;
     hsize_t chunk_dims[1] = {std::max<hsize_t>(1, unlimited ? chunk : std::min<hsize_t>(chunk, std::max<hsize_t>(length, 1)))};
-    check(H5Pset_chunk(dcpl.id(), 1, chunk_dims), file + ": chunking " + name);
+    if (!contiguous) check(H5Pset_chunk(dcpl.id(), 1, chunk_dims), file + ": chunking " + name);
     Handle string_handle;
     hid_t type_id = native(type);
     if (type == Type::str) {
@@ -213,10 +216,12 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
             check(H5Pset_fill_value(dcpl.id(), H5T_NATIVE_DOUBLE, &nan), file + ": fill value");
         }
     }
-    check(H5Pset_fill_time(dcpl.id(), H5D_FILL_TIME_IFSET), file + ": fill time");
+    // (HDF5 refuses "never" for variable-length strings)
+    const bool fill_never = contiguous && type != Type::str;
+    check(H5Pset_fill_time(dcpl.id(), fill_never ? H5D_FILL_TIME_NEVER : H5D_FILL_TIME_IFSET), file + ": fill time");
     // Columns are written a whole chunk at a time: a chunk cache would only hold memory.
     Handle dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose, "dataset access list");
-    check(H5Pset_chunk_cache(dapl.id(), 0, 0, 1.0), file + ": chunk cache");
+    if (!contiguous) check(H5Pset_chunk_cache(dapl.id(), 0, 0, 1.0), file + ": chunk cache");
     return Handle(H5Dcreate2(parent, name.c_str(), type_id, space.id(), H5P_DEFAULT, dcpl.id(), dapl.id()), H5Dclose,
                   file + ": creating dataset " + name);
 }

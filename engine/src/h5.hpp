@@ -75,7 +75,8 @@ std::optional<double> read_attr_number(hid_t object, const std::string& name);
 inline constexpr int deflate_level = 1;
 
 // 1-D chunked, shuffled, deflated dataset of fixed length (or unlimited when length is SIZE_MAX).
-// Without `compress` (journal batches: written once, read once, deleted) there is no filter at all.
+// Without `compress` (journal batches: written once, read once, deleted) there is no filter at all,
+// and a fixed-length column is contiguous with no fill: the caller writes every row.
 Handle create_column(hid_t parent, const std::string& name, Type type, std::uint64_t length, std::uint64_t chunk,
                      const std::string& file, bool compress = true);
 void write_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, const void* data,
