@@ -277,7 +277,8 @@ double InputView::as_number(const Range& range) const {
 void InputView::only(const std::vector<std::string_view>& known) const {
     if (!value_->is_object()) throw InputError(pointer_, "expected an object, got " + json_type_name(*value_));
     for (const auto& [key, unused] : value_->items()) {
-        if (std::any_of(known.begin(), known.end(), [&](std::string_view name) { return same_name(name, key); })) continue;
+        const std::string_view field = key;  // clang 14 (the fuzz build) cannot capture a structured binding
+        if (std::any_of(known.begin(), known.end(), [&](std::string_view name) { return same_name(name, field); })) continue;
         std::vector<std::string> candidates(known.begin(), known.end());
         std::string message = "unknown field " + quote(key);
         if (auto guess = did_you_mean(key, candidates)) message += " (did you mean " + quote(*guess) + "?)";
