@@ -14,6 +14,8 @@
 namespace sweep::models::dymol {
 namespace {
 
+constexpr double max_crossing_records = 1e6;  // grade-crossing profile records a deck may ask for
+
 using nlohmann::json;
 
 std::string strip_blanks(const std::string& s) {
@@ -174,7 +176,15 @@ DeckCase read_case(CardReader& r) {
         // Main program: X = sum of all lengths; NREC = X/XDIST + 1 with XDIST = 750*DSPACE.
         const double x = v1[0] + v1[1] + v1[2] + v1[3] + t1 + t2 + v1[4] + v1[5] + v1[6] + v1[7] + ee;
         if (!(dspace > 0.0)) r.fail_at(card1_line, "card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
-        nrec = static_cast<long long>(x / (dspace * static_cast<double>(units::points_per_record))) + 1;
+        // A crossing of a million 750-point records (>= 11 000 miles at 1 in spacing) is a misread
+        // card, and a larger count would not even convert to an integer (found by fuzzing).
+        const double records = x / (dspace * static_cast<double>(units::points_per_record));
+        if (!(records >= 0.0 && records < max_crossing_records)) {
+            r.fail_at(card1_line, "cards 2-3: the crossing's lengths sum to " + number_text(x) + " in, " + number_text(records) +
+                                      " profile records at DSPACE = " + number_text(dspace) + " in (expected fewer than " +
+                                      number_text(max_crossing_records) + ")");
+        }
+        nrec = static_cast<long long>(records) + 1;
     }
     if (nrec == 0) {
         r.fail_at(card1_line, "card 1: NREC = 0 selects a natural profile on tape 10, which is not part of the card deck; "
