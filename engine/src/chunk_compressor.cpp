@@ -1,6 +1,5 @@
 #include "chunk_compressor.hpp"
 
-#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -20,6 +19,7 @@ struct ChunkCompressor::Job {
     std::size_t element_size = 0;
     std::string what;
     enum class State { queued, compressing, done, failed } state = State::queued;
+    bool finished() const { return state == State::done || state == State::failed; }
 };
 
 namespace {
@@ -61,14 +61,11 @@ void ChunkCompressor::work() {
     for (;;) {
         std::shared_ptr<Job> job;
         queued_.wait(lock, [&] {
-            if (stop_) return true;
             for (const auto& j : jobs_)
-                if (j->state == Job::State::queued) return true;
-            return false;
+                if (j->state == Job::State::queued) { job = j; break; }
+            return stop_ || job;
         });
         if (stop_) return;
-        for (const auto& j : jobs_)
-            if (j->state == Job::State::queued) { job = j; break; }
         job->state = Job::State::compressing;
         lock.unlock();
         bool ok = false;
@@ -111,15 +108,12 @@ void ChunkCompressor::write(hid_t dataset, Type type, std::uint64_t first, std::
     std::unique_lock lock(mutex_);
     jobs_.push_back(std::move(job));
     queued_.notify_one();
-    while (!jobs_.empty() && (jobs_.size() > max_queued_chunks || jobs_.front()->state == Job::State::done ||
-                              jobs_.front()->state == Job::State::failed)) {
-        store_front(lock);
-    }
+    while (!jobs_.empty() && (jobs_.size() > max_queued_chunks || jobs_.front()->finished())) store_front(lock);
 }
 
 // Waits for the oldest chunk, then stores it (the lock is released while HDF5 writes).
 void ChunkCompressor::store_front(std::unique_lock<std::mutex>& lock) {
-    done_.wait(lock, [&] { return jobs_.front()->state == Job::State::done || jobs_.front()->state == Job::State::failed; });
+    done_.wait(lock, [&] { return jobs_.front()->finished(); });
     std::shared_ptr<Job> job = jobs_.front();
     jobs_.pop_front();
     lock.unlock();
