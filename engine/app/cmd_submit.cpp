@@ -4,16 +4,12 @@
 // study (many runs per task, never one tiny run each) with its SLURM_CPUS_PER_TASK threads and
 // --resume (so a failed task can simply be resubmitted), and a merge job that depends on the array
 // (afterok). Both are submitted with sbatch unless --dry-run.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sys/wait.h>
-
-#include <unistd.h>
 
 #include "cli.hpp"
+#include "subprocess.hpp"
 #include "sweep/error.hpp"
 #include "sweep/study.hpp"
 #include "sweep/validate.hpp"
@@ -34,35 +30,6 @@ struct SubmitArgs {
     bool dry_run = false;
     bool allow_ref_outside = false;
 };
-
-struct Captured {
-    int status = 0;
-    std::string out, err;
-};
-
-// Runs a command (no shell), capturing stdout and stderr.
-Captured capture(const std::vector<std::string>& argv) {
-    Captured result;
-    const fs::path err_file = fs::temp_directory_path() / ("sweep-submit-" + std::to_string(::getpid()) + ".err");
-    std::string command;
-    for (const auto& a : argv) {
-        std::string quoted = "'";
-        for (char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        command += quoted + "' ";
-    }
-    command += "2>'" + err_file.string() + "'";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) throw std::runtime_error("cannot start " + argv.front());
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    std::ifstream err(err_file);
-    result.err.assign(std::istreambuf_iterator<char>(err), {});
-    fs::remove(err_file);
-    return result;
-}
 
 std::string trim(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
