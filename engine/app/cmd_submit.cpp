@@ -4,11 +4,25 @@
 // study (many runs per task, never one tiny run each) with its SLURM_CPUS_PER_TASK threads and
 // --resume (so a failed task can simply be resubmitted), and a merge job that depends on the array
 // (afterok). Both are submitted with sbatch unless --dry-run.
+//
+// No data steers the scripts or the commands (batch_scripts.hpp says how the text is built):
+// sbatch and scontrol are started from an argument vector, never a shell, and sbatch runs in the
+// scripts folder, so the job's working directory is that folder and the constant relative
+// `#SBATCH --output=task-%a.log` puts the logs there whatever bytes the path holds. Checked on
+// Slurm 22.05: spaces, quotes, newlines, $(...), backticks, ';', '#' and non-UTF-8 bytes in the
+// folder's path work; '%' and '\' do not (slurmstepd expands the working directory together with
+// the relative pattern: "a%j" became "a1", and a '\' is dropped), and `sbatch --chdir` behaves the
+// same. So a scripts folder with '%' or '\' is refused.
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
+#include "batch_scripts.hpp"
 #include "cli.hpp"
+#include "shell_quote.hpp"
+#include "slurm_options.hpp"
 #include "subprocess.hpp"
 #include "sweep/error.hpp"
 #include "sweep/study.hpp"
@@ -60,13 +74,48 @@ void write_script(const fs::path& path, const std::string& text) {
     fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
 }
 
+// The merged file: -o, else the study's "output", else STUDY.h5 in the current folder; refused when
+// its scripts folder would be one Slurm reads as a pattern (see the header).
+fs::path merged_output(const SubmitArgs& args, const Study& study) {
+    const fs::path out = fs::absolute(args.output.empty() ? (study.output ? fs::path(*study.output) : fs::path(study.file.stem().string() + ".h5"))
+                                                          : fs::path(args.output));
+    if (!slurm_reads_as_pattern(out.string() + ".slurm")) return out;
+    const std::string why = "Slurm reads '%' and '\\' in a job's working directory (the scripts folder OUT.h5.slurm) as a filename "
+                            "pattern: choose a results path without them";
+    if (args.output.empty() && study.output) throw FileInputError(study.file.string(), "/output", why);
+    throw InputError("-o", why);
+}
+
+// The job id from `sbatch --parsable` ("ID" or "ID;CLUSTER"), which must be a number.
+std::string job_id(const Captured& submitted, const std::string& what) {
+    const std::string id = trim(submitted.out.substr(0, submitted.out.find(';')));
+    if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
+        throw InputError("sbatch", "the " + what + " was accepted but sbatch --parsable printed no job id: " + trim(submitted.out));
+    }
+    return id;
+}
+
+void submit_jobs(const fs::path& dir, const fs::path& out) {
+    const auto a = capture({"sbatch", "--parsable", "array.sbatch"}, dir);
+    if (a.status != 0) throw InputError("sbatch", "the job array was rejected: " + trim(a.err.empty() ? a.out : a.err));
+    const std::string array_id = job_id(a, "job array");
+    const auto m = capture({"sbatch", "--parsable", "--dependency=afterok:" + array_id, "merge.sbatch"}, dir);
+    if (m.status != 0) throw InputError("sbatch", "the merge job was rejected: " + trim(m.err.empty() ? m.out : m.err));
+    const std::string merge_id = job_id(m, "merge job");
+    std::cout << "array job " << array_id << "\nmerge job " << merge_id << " -> " << out.string() << '\n';
+}
+
 void submit(const SubmitArgs& args, Context& context) {
     if (!args.slurm) throw InputError("--slurm", "only Slurm is supported: pass --slurm");
+    check_partition(args.partition);
+    check_time_limit(args.time);
+    check_cpus_per_task(args.cpus_per_task);
     const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model);
     if (args.tasks == 0) throw InputError("--tasks", "expected a whole number of array tasks >= 1");
     const std::uint64_t tasks = std::min<std::uint64_t>(args.tasks, plan.run_count());
+    const fs::path out = merged_output(args, study);
     if (!args.dry_run) {
         const auto limit = max_array_size();
         if (tasks > limit) {  // indices 0..tasks-1 must stay below MaxArraySize
@@ -74,48 +123,24 @@ void submit(const SubmitArgs& args, Context& context) {
                                             " (pass --tasks " + std::to_string(limit) + " or fewer: each task then runs more of the study)");
         }
     }
-    const fs::path out = fs::absolute(args.output.empty() ? (study.output ? fs::path(*study.output) : fs::path(study.file.stem().string() + ".h5"))
-                                                          : fs::path(args.output));
     const fs::path dir = fs::path(out.string() + ".slurm");
     fs::create_directories(dir);
-    const std::string sweep = self_path();
-    const std::string study_path = fs::absolute(args.study).string();
-    const std::string n = std::to_string(tasks);
-    auto part = [&](const std::string& k) { return (dir / ("part-" + k + "-of-" + n + ".h5")).string(); };
-
-    std::string header = "#!/bin/bash\n#SBATCH --job-name=sweep-" + study.name + "\n";
-    if (!args.partition.empty()) header += "#SBATCH --partition=" + args.partition + "\n";
-    if (!args.time.empty()) header += "#SBATCH --time=" + args.time + "\n";
-    const std::string array = header + "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n#SBATCH --cpus-per-task=" +
-                              std::to_string(args.cpus_per_task) + "\n#SBATCH --output=" + (dir / "task-%a.log").string() +
-                              "\n# Task K runs shard K/" + n + " of the study (run_id % " + n +
-                              " == K). Resubmit failed tasks with: sbatch --array=K,... " + (dir / "array.sbatch").string() +
-                              "\nset -u\nk=${SLURM_ARRAY_TASK_ID}\n\"" + sweep + "\" run \"" + study_path + "\" -o \"" + part("${k}") +
-                              "\" --shard \"${k}/" + n + "\" -j \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet" +
-                              (args.allow_ref_outside ? " --allow-ref-outside" : "") + "\nrc=$?\n"
-                              "# 1 = the shard finished with some failed runs (recorded): still a success for the merge\n"
-                              "if [ \"$rc\" -le 1 ]; then exit 0; fi\nexit \"$rc\"\n";
-    std::string parts;
-    for (std::uint64_t k = 0; k < tasks; ++k) parts += " \"" + part(std::to_string(k)) + "\"";
-    const std::string merge = header + "#SBATCH --cpus-per-task=1\n#SBATCH --output=" + (dir / "merge.log").string() + "\nset -eu\n\"" +
-                              sweep + "\" merge \"" + out.string() + "\"" + parts + " --force\n";
-    write_script(dir / "array.sbatch", array);
-    write_script(dir / "merge.sbatch", merge);
+    const BatchJob job{.job_name = slurm_job_name(study.name), .partition = args.partition, .time = args.time,
+                       .cpus_per_task = args.cpus_per_task, .tasks = tasks, .sweep = self_path(),
+                       .study = fs::absolute(args.study).string(), .scripts = dir.string(), .output = out.string(),
+                       .allow_ref_outside = args.allow_ref_outside};
+    write_script(dir / "array.sbatch", array_script(job));
+    write_script(dir / "merge.sbatch", merge_script(job));
 
     std::cout << "sweep: " << plan.run_count() << " runs in " << tasks << " array tasks (about " << (plan.run_count() + tasks - 1) / tasks
               << " runs each); scripts in " << dir.string() << '\n';
     if (args.dry_run) {
-        std::cout << "dry run: submit with\n  sbatch --parsable " << (dir / "array.sbatch").string()
-                  << "\n  sbatch --parsable --dependency=afterok:<array job id> " << (dir / "merge.sbatch").string() << '\n';
+        std::cout << "dry run: submit from the scripts folder (the jobs' working directory: the logs go there) with\n  cd "
+                  << shell_quote(dir.string())
+                  << "\n  sbatch --parsable array.sbatch\n  sbatch --parsable --dependency=afterok:<array job id> merge.sbatch\n";
         return;
     }
-    const auto a = capture({"sbatch", "--parsable", (dir / "array.sbatch").string()});
-    if (a.status != 0) throw InputError("sbatch", "the job array was rejected: " + trim(a.err.empty() ? a.out : a.err));
-    const std::string array_id = trim(a.out.substr(0, a.out.find(';')));
-    const auto m = capture({"sbatch", "--parsable", "--dependency=afterok:" + array_id, (dir / "merge.sbatch").string()});
-    if (m.status != 0) throw InputError("sbatch", "the merge job was rejected: " + trim(m.err.empty() ? m.out : m.err));
-    const std::string merge_id = trim(m.out.substr(0, m.out.find(';')));
-    std::cout << "array job " << array_id << "\nmerge job " << merge_id << " -> " << out.string() << '\n';
+    submit_jobs(dir, out);
 }
 
 }  // namespace
@@ -126,9 +151,9 @@ void setup_submit(CLI::App& app, Context& context) {
     cmd->add_option("study", args->study, "study file (JSON)")->required();
     cmd->add_flag("--slurm", args->slurm, "submit to Slurm (sbatch)");
     cmd->add_option("--tasks", args->tasks, "array tasks (each runs one shard)")->required();
-    cmd->add_option("--partition", args->partition, "Slurm partition");
-    cmd->add_option("--time", args->time, "time limit per task (Slurm format, e.g. 02:00:00)");
-    cmd->add_option("--cpus-per-task", args->cpus_per_task, "threads of each task")->default_val(1);
+    cmd->add_option("--partition", args->partition, "Slurm partition (letters, digits, . _ -; a comma-separated list)");
+    cmd->add_option("--time", args->time, "time limit per task (Slurm format, e.g. 90, 02:00:00, 1-12)");
+    cmd->add_option("--cpus-per-task", args->cpus_per_task, "threads of each task (>= 1)")->default_val(1);
     cmd->add_option("-o,--output", args->output, "merged results file (default: the study's \"output\")");
     cmd->add_flag("--dry-run", args->dry_run, "write the scripts, submit nothing");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");

@@ -5,7 +5,7 @@ target_link_libraries(engine_unit_tests PRIVATE sweep_engine sweep_test_models G
 target_compile_definitions(engine_unit_tests PRIVATE SWEEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(engine_unit_tests PROPERTIES LABELS "unit")
 
-# The command line's own helpers (sweep submit's subprocess).
+# The command line's own helpers (sweep submit's quoting, #SBATCH checks, scripts, subprocess).
 add_executable(cli_unit_tests submit_scripts_test.cpp)
 target_link_libraries(cli_unit_tests PRIVATE sweep_cli GTest::gtest_main sweep_warnings)
 gtest_discover_tests(cli_unit_tests PROPERTIES LABELS "unit")
