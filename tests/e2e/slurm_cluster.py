@@ -146,7 +146,8 @@ PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
             time.sleep(0.5)
         else:
             raise RuntimeError(f"job {job_id} still queued after {timeout} s; logs:\n" + self.logs())
-        shown = subprocess.run(["scontrol", "show", "job", str(job_id)], env=self.env, capture_output=True, text=True).stdout
+        shown = subprocess.run(["scontrol", "show", "job", str(job_id)], env=self.env, capture_output=True, text=True,
+                               errors="replace").stdout  # paths in it may hold any byte
         return [w.split("=", 1)[1] for w in shown.split() if w.startswith("JobState=")]
 
     def __exit__(self, *exc):
