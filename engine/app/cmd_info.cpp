@@ -1,5 +1,7 @@
 // sweep info OUT.h5 [--failures]  and  sweep export OUT.h5 [--csv FILE] [--columns a,b,...]
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <fstream>
 #include <iostream>
 
@@ -24,6 +26,48 @@ void journal_info(const std::filesystem::path& folder) {
               << j.sessions << " sessions; continue with sweep run STUDY --resume\n";
 }
 
+// "3-8, 12, 40-44": consecutive run ids as ranges, at most `shown` ranges then "...".
+std::string id_ranges(const std::vector<std::int64_t>& ids, std::size_t shown = 8) {
+    std::string out;
+    std::size_t ranges = 0;
+    for (std::size_t i = 0; i < ids.size();) {
+        std::size_t j = i;
+        while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
+        if (ranges++ == shown) return out + ", ...";
+        out += (out.empty() ? "" : ", ") + std::to_string(ids[i]) + (j > i ? "-" + std::to_string(ids[j]) : "");
+        i = j + 1;
+    }
+    return out;
+}
+
+// Failed and flagged runs grouped by identical reason, the largest groups first.
+void print_reasons(const ResultsTable& table, std::uint64_t failed, std::uint64_t flagged) {
+    struct Group {
+        int status;
+        std::string code, message;
+        std::vector<std::int64_t> ids;
+    };
+    std::map<std::tuple<int, std::string, std::string>, std::size_t> index;
+    std::vector<Group> groups;
+    for (std::size_t r = 0; r < table.run_id.size(); ++r) {
+        const int status = table.status[r];
+        if (status != static_cast<int>(RunStatus::failed) && status != static_cast<int>(RunStatus::flagged)) continue;
+        const auto key = std::make_tuple(status, table.failure_code[r], table.failure_message[r]);
+        auto [it, added] = index.try_emplace(key, groups.size());
+        if (added) groups.push_back({status, table.failure_code[r], table.failure_message[r], {}});
+        groups[it->second].ids.push_back(table.run_id[r]);
+    }
+    std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+        return a.status != b.status ? a.status < b.status : a.ids.size() > b.ids.size();
+    });
+    std::cout << "failures (" << failed << " failed, " << flagged << " flagged; " << groups.size() << " distinct reasons)\n";
+    for (auto& g : groups) {
+        std::sort(g.ids.begin(), g.ids.end());
+        std::cout << "  " << to_string(static_cast<RunStatus>(g.status)) << " " << g.ids.size() << (g.ids.size() == 1 ? " run" : " runs")
+                  << " (run " << id_ranges(g.ids) << ") " << g.code << ": " << g.message << '\n';
+    }
+}
+
 void info(const std::string& path, bool failures) {
     const std::filesystem::path journal = Journal::folder_for(path);
     if (std::filesystem::is_directory(path)) return journal_info(path);
@@ -32,8 +76,8 @@ void info(const std::string& path, bool failures) {
     const std::string name = s.study.value("name", std::string());
     std::cout << "study      " << name << " (sha256 " << s.study_sha256.substr(0, 16) << ")\n";
     std::cout << "model      " << s.model << " " << s.model_version << '\n';
-    std::cout << "runs       " << s.rows << " in this file of " << s.run_count << " in the study: " << s.ok << " ok, " << s.failed
-              << " failed, " << s.not_run << " not run\n";
+    std::cout << "runs       " << s.rows << " in this file of " << s.run_count << " in the study: " << s.ok << " ok, " << s.flagged
+              << " flagged, " << s.failed << " failed, " << s.not_run << " not run\n";
     const auto& p = s.provenance;
     auto attr = [&](const char* key) { return p.contains(key) ? (p[key].is_string() ? p[key].get<std::string>() : p[key].dump()) : std::string("?"); };
     std::cout << "provenance " << attr("user") << "@" << attr("host") << ", " << attr("started_utc") << " .. " << attr("finished_utc")
@@ -58,12 +102,7 @@ void info(const std::string& path, bool failures) {
     for (const auto& c : s.columns) {
         std::cout << "  " << c.name << " [" << c.units << "] " << c.role << ": " << c.description << '\n';
     }
-    if (failures) {
-        std::cout << "failures (" << s.failed << ")\n";
-        for (std::size_t r = 0; r < table.run_id.size(); ++r) {
-            if (table.status[r] == 1) std::cout << "  run " << table.run_id[r] << ": " << table.failure_message[r] << '\n';
-        }
-    }
+    if (failures) print_reasons(table, s.failed, s.flagged);
 }
 
 std::vector<std::string> split(const std::string& text) {

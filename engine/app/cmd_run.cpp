@@ -37,6 +37,7 @@ struct RunArgs {
     bool resume = false;
     bool quiet = false;
     bool fail_fast = false;
+    bool strict = false;
     bool no_journal = false;
     bool allow_ref_outside = false;
     std::string shard;
@@ -127,7 +128,9 @@ void run(const RunArgs& args, Context& context) {
     const auto model = resolve_model(study, context.registry);
     const double load_s = seconds_since(started);
     const unsigned threads = args.threads < 0 ? 0u : static_cast<unsigned>(args.threads);
-    const RunPlan plan = validate_study(study, *model, {.force = args.force, .threads = threads});
+    std::vector<ValidationWarning> warnings;
+    const RunPlan plan = validate_study(study, *model, {.force = args.force, .threads = threads, .warnings = &warnings});
+    report_warnings(warnings, args.strict);
     const double validate_s = seconds_since(started) - load_s;
     const Selection selection = parse_shard(args.shard, plan.run_count());
     const fs::path out = output_path(args, study, selection);
@@ -204,15 +207,19 @@ void run(const RunArgs& args, Context& context) {
         journal->remove();
     }
 
+    if (args.quiet && (summary.failed > 0 || summary.flagged > 0 || report.not_run > 0)) {
+        std::cerr << "sweep: " << study.name << ": " << summary.flagged << " flagged, " << summary.failed << " failed, " << report.not_run
+                  << " not run of " << selection.rows() << " runs (sweep info " << out.string() << " --failures)\n";
+    }
     if (!args.quiet) {
         std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
-                  << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
+                  << summary.flagged << " flagged, " << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
                   << summary.threads << " threads -> " << out.string() << " (loading " << load_s << " s, validation " << validate_s
                   << " s, writing the results file " << seconds_since(assembly_started) << " s; peak memory " << peak_memory_mib()
                   << " MiB)\n";
     }
     if (summary.interrupted) context.exit_code = Exit::interrupted;
-    else if (summary.failed > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;
+    else if (summary.failed > 0 || summary.flagged > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;
     else context.exit_code = Exit::ok;
 }
 
@@ -229,6 +236,7 @@ void setup_run(CLI::App& app, Context& context) {
     cmd->add_option("--shard", args->shard, "run only shard K of N: run_id % N == K (e.g. 0/4)");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress or summary on stderr");
     cmd->add_flag("--fail-fast", args->fail_fast, "stop taking new runs after the first failure");
+    cmd->add_flag("--strict", args->strict, "treat warnings (values outside the model's usual ranges) as errors");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->add_flag("--no-journal", args->no_journal, "keep results in memory and write once at the end (not crash-safe)");
     cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)")

@@ -11,7 +11,7 @@ std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
     std::vector<Spec> specs = {
         {"run_id", h5::Type::i64, Source::run_id, "1", "id", "index of the run in the study (first axis slowest)"},
         {"point_hash", h5::Type::u64, Source::point_hash, "1", "id", "FNV-1a 64 of the canonical JSON of the run's swept values"},
-        {"status", h5::Type::i8, Source::status, "1", "status", "0 ok, 1 failed (see /failures), 2 not run"},
+        {"status", h5::Type::i8, Source::status, "1", "status", "0 ok, 1 failed, 2 not run, 3 flagged (completed, not reliable); reasons of 1 and 3 in /failures"},
         {"wall_s", h5::Type::f64, Source::wall_s, "s", "timing", "wall-clock time of the model's run() (input building excluded)"},
     };
     for (std::size_t a = 0; a < plan.axes().size(); ++a) {

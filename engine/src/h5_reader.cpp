@@ -77,11 +77,12 @@ ResultsSummary read_summary(const fs::path& path) {
                              h5::read_attr_string(d.id(), "description"), h5::is_string(d.id())});
         if (name == "status") {
             for (auto v : h5::read_int64(d.id(), path.string() + ": /runs/status")) {
-                if (v == 0) ++s.ok;
-                else if (v == 1) ++s.failed;
+                if (v == static_cast<std::int64_t>(RunStatus::ok)) ++s.ok;
+                else if (v == static_cast<std::int64_t>(RunStatus::failed)) ++s.failed;
+                else if (v == static_cast<std::int64_t>(RunStatus::flagged)) ++s.flagged;
                 else ++s.not_run;
             }
-            s.rows = s.ok + s.failed + s.not_run;
+            s.rows = s.ok + s.failed + s.not_run + s.flagged;
         }
     }
     return s;
@@ -105,16 +106,24 @@ ResultsTable read_table(const fs::path& path) {
         t.data.push_back(h5::read_doubles(d.id(), path.string() + ": /runs/" + c.name));
     }
     t.failure_message.assign(t.run_id.size(), "");
+    t.failure_code.assign(t.run_id.size(), "");
     if (h5::exists(o.file.id(), "failures/run_id")) {
         h5::Handle ids = open_dataset(o.file.id(), "failures/run_id", path.string() + ": /failures/run_id");
         h5::Handle messages = open_dataset(o.file.id(), "failures/message", path.string() + ": /failures/message");
         const auto id = h5::read_int64(ids.id(), path.string() + ": /failures/run_id");
         const auto message = h5::read_strings(messages.id(), path.string() + ": /failures/message");
+        std::vector<std::string> code;
+        if (h5::exists(o.file.id(), "failures/outcome")) {
+            h5::Handle outcomes = open_dataset(o.file.id(), "failures/outcome", path.string() + ": /failures/outcome");
+            code = h5::read_strings(outcomes.id(), path.string() + ": /failures/outcome");
+        }
         std::map<std::int64_t, std::size_t> row_of;
         for (std::size_t r = 0; r < t.run_id.size(); ++r) row_of[t.run_id[r]] = r;
         for (std::size_t i = 0; i < id.size() && i < message.size(); ++i) {
             auto it = row_of.find(id[i]);
-            if (it != row_of.end()) t.failure_message[it->second] = message[i];
+            if (it == row_of.end()) continue;
+            t.failure_message[it->second] = message[i];
+            if (i < code.size()) t.failure_code[it->second] = code[i];
         }
     }
     return t;

@@ -147,6 +147,7 @@ void write_part(const fs::path& path, const Study& study, const Model& model, co
         const auto& r = records[i];
         for (const auto& s : r.result.scalars) values[slot.find(s.output, s.index)][i] = s.value;
         if (r.status == RunStatus::failed) failures.emplace_back(r.run_id, std::string(to_string(r.result.outcome)), r.result.message);
+        if (r.status == RunStatus::flagged) failures.emplace_back(r.run_id, r.result.flag_code, r.result.message);
     }
 
     std::uint64_t cells_bytes = static_cast<std::uint64_t>(n) * specs.size() * sizeof(double);

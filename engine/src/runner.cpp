@@ -1,6 +1,7 @@
 #include "sweep/runner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <thread>
 #include <utility>
@@ -68,6 +69,30 @@ unsigned resolve_threads(unsigned requested) {
 
 namespace {
 
+// A NaN or an infinity is never a clean number, except a NaN in an output that declares what NaN
+// means there ("never in tension"). Names the first few offending outputs.
+void flag_non_finite(const Model& model, RunResult& result) {
+    const auto& outputs = model.outputs();
+    std::string names;
+    std::size_t count = 0;
+    for (const auto& s : result.scalars) {
+        if (std::isfinite(s.value) || s.output >= outputs.size()) continue;
+        const OutputDecl& decl = outputs[s.output];
+        if (std::isnan(s.value) && !decl.nan_means.empty()) continue;
+        if (count++ < 3) {
+            std::string name = decl.name;
+            if (s.index >= 0) {
+                const auto at = name.find("{i}");
+                if (at != std::string::npos) name.replace(at, 3, std::to_string(s.index));
+            }
+            names += (names.empty() ? "" : ", ") + name + (std::isnan(s.value) ? " is NaN" : " is infinite");
+        }
+    }
+    if (count == 0) return;
+    if (count > 3) names += " (and " + std::to_string(count - 3) + " more)";
+    result.flag("non_finite_output", names + ": the model produced no usable number there");
+}
+
 // `budget` > 0: the deadline starts with the model's own clock, as wall_s does, so a timed-out run
 // has wall_s >= its budget (the engine's hashing and input building are not charged to it).
 // `work` is the thread's input, rewritten in place run after run (RunPlan::fill_input).
@@ -95,7 +120,8 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
         record.result = {};
         record.result.fail(Outcome::error, "unknown exception");
     }
-    record.status = record.result.ok() ? RunStatus::ok : RunStatus::failed;
+    if (record.result.ok() && !record.result.flagged()) flag_non_finite(model, record.result);  // a flag explains its NaNs
+    record.status = !record.result.ok() ? RunStatus::failed : record.result.flagged() ? RunStatus::flagged : RunStatus::ok;
     if (!record.result.ok()) {
         record.result.scalars.clear();  // a failed run's partial numbers are not results
         record.result.series.clear();
@@ -148,7 +174,11 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
                         RunContext context;
                         context.want_series = study.want_series;
                         context.deadline = clock::time_point::max();  // set from budget_duration at the model's start
-                        queue.push(execute_run(model, plan, selection.run_id(row), context, budget_duration, work));
+                        RunRecord record = execute_run(model, plan, selection.run_id(row), context, budget_duration, work);
+                        // --fail-fast: stop the other workers now, not when the writer sees the record
+                        // (it wakes every 64 records: a short study would be over by then).
+                        if (options.fail_fast && record.status == RunStatus::failed) stop = true;
+                        queue.push(std::move(record));
                     }
                     bodies_done.fetch_add(1, std::memory_order_release);
                 });
@@ -188,8 +218,10 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
             if (writer_error) continue;  // drain so the workers never block
             try {
                 const bool failed = record.status == RunStatus::failed;
+                const bool flagged = record.status == RunStatus::flagged;
                 if (options.sink) options.sink(std::move(record));
                 ++progress.done;
+                if (flagged) ++progress.flagged;
                 if (failed) {
                     ++progress.failed;
                     if (options.fail_fast) stop = true;
@@ -210,7 +242,8 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
     if (worker_error) std::rethrow_exception(worker_error);
 
     summary.failed = progress.failed;
-    summary.ok = progress.done - progress.failed;
+    summary.flagged = progress.flagged;
+    summary.ok = progress.done - progress.failed - progress.flagged;
     summary.skipped = skipped;
     summary.not_run = rows - skipped - progress.done;
     summary.interrupted = summary.not_run > 0 && options.interrupt && options.interrupt->load();

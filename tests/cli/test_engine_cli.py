@@ -49,7 +49,7 @@ class GridStudy(TempDirTest):
         study = self.write_study("grid.json", GRID)
         out = self.path("grid.h5")
         r = run(["run", study, "-o", out, "-j", "2"], check=0)
-        self.assertIn("72 runs: 72 ok, 0 failed, 0 not run", r.stderr)
+        self.assertIn("72 runs: 72 ok, 0 flagged, 0 failed, 0 not run", r.stderr)
 
         df = sweep_results.load(out)
         self.assertEqual(len(df), 72)
@@ -158,7 +158,7 @@ class GridStudy(TempDirTest):
         study = self.write_study("fail.json", dict(GRID, base={"x0_m": 0.02, "fail_above_stiffness": 650}))
         out = self.path("fail.h5")
         r = run(["run", study, "-o", out, "-j", "2"], check=1)
-        self.assertIn("72 runs: 54 ok, 18 failed, 0 not run", r.stderr)
+        self.assertIn("72 runs: 54 ok, 0 flagged, 18 failed, 0 not run", r.stderr)
         df = sweep_results.load(out)
         failed = df[df["status"] == 1]
         self.assertEqual(sorted(failed["stiffness_n_per_m"].unique()), [700.0, 800.0])
@@ -170,8 +170,10 @@ class GridStudy(TempDirTest):
             self.assertEqual(f["failures/message"][0].decode(), "stiffness 700 N/m is above fail_above_stiffness")
             self.assertEqual(f["failures/outcome"][0].decode(), "error")
         info = run(["info", out, "--failures"], check=0).stdout
-        self.assertIn("72 in this file of 72 in the study: 54 ok, 18 failed, 0 not run", info)
-        self.assertIn(f"run {ids[0]}: stiffness 700 N/m is above fail_above_stiffness", info)
+        self.assertIn("72 in this file of 72 in the study: 54 ok, 0 flagged, 18 failed, 0 not run", info)
+        self.assertIn("failures (18 failed, 0 flagged; 2 distinct reasons)\n"
+                      "  failed 9 runs (run 18-20, 42-44, 66-68) error: stiffness 700 N/m is above fail_above_stiffness\n"
+                      "  failed 9 runs (run 21-23, 45-47, 69-71) error: stiffness 800 N/m is above fail_above_stiffness\n", info)
 
     def test_series_are_ragged_by_run(self):
         study = self.write_study("series.json", {"model": "oscillator", "base": {"t_end_s": 0.1, "dt_s": 0.01},

@@ -64,3 +64,46 @@ TEST(Runner, StudyCompletesAroundFailures) {
     EXPECT_GT((*table.column("peak_displacement_m"))[0], 0.0);
     fs::remove(out);
 }
+
+// RK4 at h * omega = 100 grows by ~4e6 a step: the state overflows to infinity and then NaN. The
+// run completes, but its numbers mean nothing: flagged, with the outputs named, numbers kept.
+TEST(Runner, NonFiniteOutputsFlagTheRun) {
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto study = sweep::parse_study(
+        R"({"model": "oscillator", "base": {"stiffness_n_per_m": 1e6, "dt_s": 0.1, "t_end_s": 100}})", "s.json");
+    const auto plan = sweep::validate_study(study, *model);
+    const auto r = sweep::execute_run(*model, plan, 0, {});
+    EXPECT_EQ(r.status, sweep::RunStatus::flagged);
+    EXPECT_TRUE(r.result.ok());
+    EXPECT_EQ(r.result.flag_code, "non_finite_output");
+    // (the peak and the error are running maxima: a NaN never replaces them)
+    EXPECT_EQ(r.result.message, "final_displacement_m is NaN: the model produced no usable number there");
+    EXPECT_FALSE(r.result.scalars.empty()) << "a flagged run keeps its numbers";
+}
+
+TEST(Runner, FlaggedRunsAreCountedApart) {
+    const auto model = sweep::testing::make_oscillator_model();
+    const auto study = sweep::parse_study(
+        R"({"model": "oscillator", "base": {"dt_s": 0.1, "t_end_s": 100},
+            "axes": [{"param": "stiffness_n_per_m", "values": [10, 1e6, 20, 1e6]}]})", "s.json");
+    const auto plan = sweep::validate_study(study, *model);
+    std::vector<sweep::RunRecord> records;
+    sweep::RunnerOptions options;
+    options.threads = 2;
+    options.selection = {plan.run_count(), 0, 1};
+    options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
+    const auto summary = sweep::run_study(study, *model, plan, options);
+    EXPECT_EQ(summary.ok, 2u);
+    EXPECT_EQ(summary.flagged, 2u);
+    EXPECT_EQ(summary.failed, 0u);
+    const fs::path out = fs::temp_directory_path() / ("sweep-flagged-" + std::to_string(::getpid()) + ".h5");
+    sweep::write_part(out, study, *model, plan, options.selection, std::move(records), {}, true);
+    const auto table = sweep::read_table(out);
+    EXPECT_EQ(table.status, (std::vector<int>{0, 3, 0, 3}));
+    EXPECT_EQ(table.failure_code[1], "non_finite_output");
+    EXPECT_EQ(table.failure_code[0], "");
+    const auto summary_read = sweep::read_summary(out);
+    EXPECT_EQ(summary_read.flagged, 2u);
+    EXPECT_EQ(summary_read.ok, 2u);
+    fs::remove(out);
+}

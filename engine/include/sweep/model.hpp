@@ -40,6 +40,12 @@ struct ParameterDecl {
     std::vector<std::string> choices;  // allowed values for strings (empty: any)
     bool minimum_exclusive = false;    // "> minimum" rather than ">= minimum"
     bool maximum_exclusive = false;
+    // The range the model's report was written for (its examples and text). A value outside it is
+    // accepted with a warning (an error under --strict) naming `usual_hint`, e.g. the likely slip
+    // "angles are in degrees (90-270 for OBS78B obstacles)".
+    std::optional<double> usual_minimum;
+    std::optional<double> usual_maximum;
+    std::string usual_hint;
 };
 
 // One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per
@@ -53,6 +59,9 @@ struct OutputDecl {
     // Non-empty: when the study is a pure grid of numeric axes, the engine also writes this output
     // as an N-D dataset /tables/<model>/<grid_name> with the axes as dimension scales.
     std::string grid_name;
+    // Non-empty: NaN is a legitimate value of this output and means this (e.g. "never in tension").
+    // Any other non-finite scalar makes the run flagged.
+    std::string nan_means;
 };
 
 // One optional history, stored ragged per run (opt-in with "outputs": {"series": true}).
@@ -60,6 +69,16 @@ struct SeriesDecl {
     std::string name;
     std::string unit;
     std::string description;
+};
+
+// One kind of outcome a model can report, with its source in the report: `sweep models MODEL`
+// lists them. A flagged run completed and keeps its numbers (as the original program would have
+// printed them), but the model says they are not reliable.
+struct OutcomeDecl {
+    std::string code;     // "eqsol_failed": the reason's code in /failures
+    std::string status;   // "ok" (clean), "flagged" or "failed"
+    std::string meaning;  // what happened, what it means for the numbers
+    std::string source;   // where the report defines it (section, page, listing label)
 };
 
 // Why a run did not produce a clean result. Numerical outcomes are values, not exceptions.
@@ -88,7 +107,8 @@ struct SeriesValue {
 
 struct RunResult {
     Outcome outcome = Outcome::ok;
-    std::string message;  // required when outcome != ok: what failed, where, with numbers
+    std::string message;  // required when outcome != ok or flagged: what failed, where, with numbers
+    std::string flag_code;  // non-empty (with outcome ok): the run is flagged; a declared OutcomeDecl code
     std::vector<ScalarValue> scalars;
     std::vector<SeriesValue> series;
 
@@ -100,7 +120,14 @@ struct RunResult {
         outcome = why;
         message = std::move(what);
     }
-    bool ok() const noexcept { return outcome == Outcome::ok; }
+    // Completed, numbers kept, but not reliable: `why` names the cause and, where known, the remedy.
+    // A second flag adds its reason to the first (the first code stays).
+    void flag(std::string code, std::string why) {
+        if (flag_code.empty()) flag_code = std::move(code);
+        message = message.empty() ? std::move(why) : message + "; " + why;
+    }
+    bool ok() const noexcept { return outcome == Outcome::ok; }  // completed (clean or flagged)
+    bool flagged() const noexcept { return outcome == Outcome::ok && !flag_code.empty(); }
 };
 
 // What the engine tells a run. Models poll expired() in their outer loop (per time step or per
@@ -124,8 +151,9 @@ struct ResultsTable {
     json study;                                 // the study as given, $refs inlined
     std::string model;
     std::vector<std::int64_t> run_id;
-    std::vector<int> status;                    // 0 ok, 1 failed, 2 not run
-    std::vector<std::string> failure_message;   // per row ("" when ok)
+    std::vector<int> status;                    // 0 ok, 1 failed, 2 not run, 3 flagged
+    std::vector<std::string> failure_message;   // per row: the failure or flag reason ("" when ok)
+    std::vector<std::string> failure_code;      // per row: the Outcome name or the flag code ("" when ok)
     std::vector<std::string> columns;           // numeric /runs columns
     std::vector<std::string> units;
     std::vector<std::vector<double>> data;      // data[c][row]
@@ -161,6 +189,8 @@ public:
     virtual const std::vector<ParameterDecl>& parameters() const = 0;
     virtual const std::vector<OutputDecl>& outputs() const = 0;
     virtual const std::vector<SeriesDecl>& series() const { static const std::vector<SeriesDecl> none; return none; }
+    // The outcomes this model reports beyond plain ok (clean and not), each with its source.
+    virtual const std::vector<OutcomeDecl>& outcomes() const { static const std::vector<OutcomeDecl> none; return none; }
     virtual std::vector<Importer> importers() const { return {}; }
     virtual std::vector<Command> commands() const { return {}; }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,18 @@
 
 namespace sweep {
 
-enum class RunStatus : std::int8_t { ok = 0, failed = 1, not_run = 2 };
+// flagged: completed, numbers stored as the original program would print them, but the model (or
+// a non-finite output) says they are not reliable; the reason is in /failures beside failures'.
+enum class RunStatus : std::int8_t { ok = 0, failed = 1, not_run = 2, flagged = 3 };
+inline std::string_view to_string(RunStatus status) {
+    switch (status) {
+    case RunStatus::ok: return "ok";
+    case RunStatus::failed: return "failed";
+    case RunStatus::not_run: return "not run";
+    case RunStatus::flagged: return "flagged";
+    }
+    return "unknown";
+}
 
 // Which runs a file holds: run_id = shard_index + row * shard_count (round-robin shards).
 struct Selection {
@@ -88,7 +100,7 @@ struct ResultsSummary {
     std::uint64_t rows = 0;           // in this file
     nlohmann::json provenance;        // every /provenance attribute
     std::vector<ColumnInfo> columns;
-    std::uint64_t ok = 0, failed = 0, not_run = 0;
+    std::uint64_t ok = 0, failed = 0, not_run = 0, flagged = 0;
 };
 
 ResultsSummary read_summary(const std::filesystem::path& path);

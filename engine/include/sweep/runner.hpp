@@ -18,6 +18,7 @@ namespace sweep {
 struct Progress {
     std::uint64_t done = 0;
     std::uint64_t failed = 0;
+    std::uint64_t flagged = 0;
     std::uint64_t total = 0;
     double elapsed_s = 0.0;
 };
@@ -42,6 +43,7 @@ struct RunnerOptions {
 struct RunnerSummary {
     std::uint64_t ok = 0;
     std::uint64_t failed = 0;
+    std::uint64_t flagged = 0;
     std::uint64_t not_run = 0;
     std::uint64_t skipped = 0;  // done by an earlier session (resume)
     bool interrupted = false;
