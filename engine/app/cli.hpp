@@ -5,10 +5,12 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "sweep/registry.hpp"
+#include "sweep/validate.hpp"
 
 namespace sweep::cli {
 
@@ -31,6 +33,10 @@ void setup_merge(CLI::App& app, Context& context);
 void setup_submit(CLI::App& app, Context& context);
 void setup_plot(CLI::App& app, Context& context);
 void setup_model_commands(CLI::App& app, Context& context);
+
+// The validator's warnings on stderr ("sweep: FILE: POINTER: warning: ..."), whatever --quiet says;
+// with `strict` the first one is thrown as an error instead (exit 2).
+void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict);
 
 // Entry point shared by the `sweep` binary and the test binary (which adds test models).
 int sweep_main(int argc, char** argv, const Registry& registry);

@@ -4,8 +4,17 @@
 
 #include "cli.hpp"
 #include "sweep/error.hpp"
+#include "sweep/validate.hpp"
 
 namespace sweep::cli {
+
+void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict) {
+    if (strict && !warnings.empty()) {
+        const auto& w = warnings.front();
+        throw FileInputError(w.file, w.pointer, w.message + " (an error under --strict)");
+    }
+    for (const auto& w : warnings) std::cerr << "sweep: " << w.file << ": " << w.pointer << ": warning: " << w.message << '\n';
+}
 
 int sweep_main(int argc, char** argv, const Registry& registry) {
     // Freed memory stays with malloc for reuse instead of going back to the kernel: every HDF5 file

@@ -31,20 +31,36 @@ std::string range_text(const ParameterDecl& d) {
     return d.minimum || d.maximum ? r.describe() : "";
 }
 
+std::string usual_text(const ParameterDecl& d) {
+    if (!d.usual_minimum && !d.usual_maximum) return "";
+    return Range{d.usual_minimum, d.usual_maximum, false, false}.describe();
+}
+
 json describe(const Model& m) {
     json params = json::array(), outputs = json::array(), series = json::array(), importers = json::array(), commands = json::array();
+    json outcomes = json::array();
     for (const auto& d : m.parameters()) {
         params.push_back({{"path", d.path}, {"type", type_name(d.type)}, {"unit", d.unit}, {"default", d.default_value},
-                          {"range", range_text(d)}, {"description", d.description}});
+                          {"range", range_text(d)}, {"usual_range", usual_text(d)}, {"usual_hint", d.usual_hint},
+                          {"description", d.description}});
     }
     for (const auto& d : m.outputs()) {
-        outputs.push_back({{"name", d.name}, {"unit", d.unit}, {"description", d.description}, {"indexed", d.indexed}});
+        outputs.push_back({{"name", d.name}, {"unit", d.unit}, {"description", d.description}, {"indexed", d.indexed},
+                           {"nan_means", d.nan_means}});
     }
+    outcomes.push_back({{"code", "ok"}, {"status", "ok"}, {"meaning", "completed; every scalar output finite (or a NaN its output declares)"},
+                        {"source", "sweep"}});
+    for (const auto& o : m.outcomes()) {
+        outcomes.push_back({{"code", o.code}, {"status", o.status}, {"meaning", o.meaning}, {"source", o.source}});
+    }
+    outcomes.push_back({{"code", "non_finite_output"}, {"status", "flagged"},
+                        {"meaning", "a scalar output is NaN or infinite where its declaration gives NaN no meaning"}, {"source", "sweep"}});
     for (const auto& d : m.series()) series.push_back({{"name", d.name}, {"unit", d.unit}, {"description", d.description}});
     for (const auto& i : m.importers()) importers.push_back({{"name", i.name}, {"summary", i.summary}});
     for (const auto& c : m.commands()) commands.push_back({{"name", c.name}, {"summary", c.summary}});
     return {{"name", std::string(m.name())}, {"version", std::string(m.version())}, {"description", std::string(m.description())},
-            {"parameters", params}, {"outputs", outputs}, {"series", series}, {"importers", importers}, {"commands", commands}};
+            {"parameters", params}, {"outputs", outputs}, {"series", series}, {"outcomes", outcomes}, {"importers", importers},
+            {"commands", commands}};
 }
 
 void print_text(const json& d) {
@@ -53,13 +69,20 @@ void print_text(const json& d) {
     for (const auto& p : d["parameters"]) {
         std::cout << "  " << p["path"].get<std::string>() << "  " << p["type"].get<std::string>() << "  ["
                   << p["unit"].get<std::string>() << "]  default " << (p["default"].is_null() ? "required" : p["default"].dump())
-                  << (p["range"].get<std::string>().empty() ? "" : "  " + p["range"].get<std::string>()) << ": "
+                  << (p["range"].get<std::string>().empty() ? "" : "  " + p["range"].get<std::string>())
+                  << (p["usual_range"].get<std::string>().empty() ? "" : "  usually " + p["usual_range"].get<std::string>()) << ": "
                   << p["description"].get<std::string>() << '\n';
     }
     std::cout << "\noutputs (name [unit]: meaning; {i} = one column per index)\n";
     for (const auto& o : d["outputs"]) {
         std::cout << "  " << o["name"].get<std::string>() << " [" << o["unit"].get<std::string>() << "]: "
-                  << o["description"].get<std::string>() << '\n';
+                  << o["description"].get<std::string>()
+                  << (o["nan_means"].get<std::string>().empty() ? "" : " (NaN: " + o["nan_means"].get<std::string>() + ")") << '\n';
+    }
+    std::cout << "\noutcomes (code: run status: meaning [source])\n";
+    for (const auto& o : d["outcomes"]) {
+        std::cout << "  " << o["code"].get<std::string>() << ": " << o["status"].get<std::string>() << ": "
+                  << o["meaning"].get<std::string>() << " [" << o["source"].get<std::string>() << "]\n";
     }
     if (!d["series"].empty()) {
         std::cout << "\nseries (with \"outputs\": {\"series\": true})\n";

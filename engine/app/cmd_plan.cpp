@@ -15,6 +15,7 @@ struct PlanArgs {
     std::uint64_t limit = 10;
     std::string format = "table";
     bool force = false;
+    bool strict = false;
     bool allow_ref_outside = false;
 };
 
@@ -23,7 +24,9 @@ std::string cell(const json& value) { return value.is_string() ? value.get<std::
 void plan(const PlanArgs& args, Context& context) {
     const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
-    const RunPlan run_plan = validate_study(study, *model, {.force = args.force});
+    std::vector<ValidationWarning> warnings;
+    const RunPlan run_plan = validate_study(study, *model, {.force = args.force, .warnings = &warnings});
+    report_warnings(warnings, args.strict);
     const std::uint64_t shown = std::min<std::uint64_t>(args.limit, run_plan.run_count());
 
     json axes = json::array();
@@ -101,6 +104,7 @@ void setup_plan(CLI::App& app, Context& context) {
     cmd->add_option("--limit", args->limit, "how many runs to list")->default_val(10);
     cmd->add_option("--format", args->format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
     cmd->add_flag("--force", args->force, "allow more runs than the study's limit");
+    cmd->add_flag("--strict", args->strict, "treat warnings (values outside the model's usual ranges) as errors");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->callback([args, &context] { plan(*args, context); });
 }
@@ -108,13 +112,17 @@ void setup_plan(CLI::App& app, Context& context) {
 void setup_validate(CLI::App& app, Context& context) {
     auto study = std::make_shared<std::string>();
     auto outside = std::make_shared<bool>(false);
+    auto strict = std::make_shared<bool>(false);
     auto* cmd = app.add_subcommand("validate", "check a study against its model's parameters (exit 0 ok, 2 bad)");
     cmd->add_option("study", *study, "study file (JSON)")->required();
     cmd->add_flag("--allow-ref-outside", *outside, "let $ref read files outside the study's folder");
-    cmd->callback([study, outside, &context] {
+    cmd->add_flag("--strict", *strict, "treat warnings (values outside the model's usual ranges) as errors");
+    cmd->callback([study, outside, strict, &context] {
         const Study s = load_study(*study, {.allow_ref_outside = *outside});
         const auto model = resolve_model(s, context.registry);
-        const RunPlan p = validate_study(s, *model);
+        std::vector<ValidationWarning> warnings;
+        const RunPlan p = validate_study(s, *model, {.warnings = &warnings});
+        report_warnings(warnings, *strict);
         std::cout << *study << ": ok (" << p.run_count() << " runs of model " << model->name() << ")\n";
     });
 }

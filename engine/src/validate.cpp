@@ -65,7 +65,44 @@ private:
     std::vector<std::string> names_;
 };
 
-void check_value(const ParameterDecl& decl, const json& value, const std::string& pointer) {
+// Values outside a declaration's usual range: the first one of each parameter and how many.
+class UsualRangeNotes {
+public:
+    void note(const ParameterDecl& decl, double v, const std::string& pointer) {
+        if (!decl.usual_minimum && !decl.usual_maximum) return;
+        if ((!decl.usual_minimum || v >= *decl.usual_minimum) && (!decl.usual_maximum || v <= *decl.usual_maximum)) return;
+        auto [it, added] = index_.try_emplace(decl.path, notes_.size());
+        if (added) notes_.push_back({&decl, v, pointer, 0});
+        ++notes_[it->second].count;
+    }
+    // "value 1.95 of obstacle.approach_angle_deg is outside the usual range 90 to 270 deg: HINT (and 7 more values)"
+    std::vector<std::pair<std::string, std::string>> messages() const {
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const auto& n : notes_) {
+            const ParameterDecl& d = *n.decl;
+            std::string usual = d.usual_minimum && d.usual_maximum ? number_text(*d.usual_minimum) + " to " + number_text(*d.usual_maximum)
+                                : d.usual_minimum                  ? "at least " + number_text(*d.usual_minimum)
+                                                                   : "at most " + number_text(*d.usual_maximum);
+            std::string text = "value " + number_text(n.first) + " of \"" + d.path + "\" is outside the usual range " + usual +
+                               (d.unit.empty() || d.unit == "1" ? "" : " " + d.unit) + (d.usual_hint.empty() ? "" : ": " + d.usual_hint);
+            if (n.count > 1) text += " (and " + std::to_string(n.count - 1) + " more values)";
+            out.emplace_back(n.pointer, text);
+        }
+        return out;
+    }
+
+private:
+    struct Note {
+        const ParameterDecl* decl;
+        double first;
+        std::string pointer;
+        std::size_t count;
+    };
+    std::map<std::string, std::size_t> index_;
+    std::vector<Note> notes_;
+};
+
+void check_value(const ParameterDecl& decl, const json& value, const std::string& pointer, UsualRangeNotes* notes) {
     auto wrong = [&](const std::string& got) {
         throw InputError(pointer, "expected " + declare::type_name(decl.type) + " for \"" + decl.path + "\", got " + got);
     };
@@ -79,6 +116,7 @@ void check_value(const ParameterDecl& decl, const json& value, const std::string
             throw InputError(pointer, "value " + number_text(v) + " out of range for \"" + decl.path + "\" (expected " +
                                           declare::expected_value(decl) + ")");
         }
+        if (notes) notes->note(decl, v, pointer);
         break;
     }
     case ValueType::boolean: if (!value.is_boolean()) wrong(json_type_name(value)); break;
@@ -103,10 +141,10 @@ void check_value(const ParameterDecl& decl, const json& value, const std::string
 
 // Walks a (partial) model input whose root sits at `pattern`, checking every leaf.
 void walk(const Declarations& decls, const json& node, const std::string& pattern, const std::string& display,
-          const std::string& pointer) {
+          const std::string& pointer, UsualRangeNotes* notes) {
     if (!pattern.empty()) {
         if (const auto* decl = decls.exact(pattern)) {
-            if (!node.is_null()) check_value(*decl, node, pointer);
+            if (!node.is_null()) check_value(*decl, node, pointer, notes);
             if (Declarations::is_container(*decl) && !decls.has_children(pattern)) return;
         } else if (!decls.has_children(pattern)) {
             if (decls.open_ancestor(pattern)) return;
@@ -116,11 +154,11 @@ void walk(const Declarations& decls, const json& node, const std::string& patter
     if (node.is_object()) {
         for (const auto& [key, value] : node.items()) {
             const std::string sep = pattern.empty() ? "" : ".";
-            walk(decls, value, pattern + sep + key, display + sep + key, pointer + "/" + escape_pointer_token(key));
+            walk(decls, value, pattern + sep + key, display + sep + key, pointer + "/" + escape_pointer_token(key), notes);
         }
     } else if (node.is_array()) {
         for (std::size_t i = 0; i < node.size(); ++i) {
-            walk(decls, node[i], pattern + "[]", display + "[" + std::to_string(i) + "]", pointer + "/" + std::to_string(i));
+            walk(decls, node[i], pattern + "[]", display + "[" + std::to_string(i) + "]", pointer + "/" + std::to_string(i), notes);
         }
     }
 }
@@ -238,11 +276,12 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
             throw InputError("/axes", "the results would take about " + std::to_string(bytes) + " bytes, more than the limit of " +
                                           std::to_string(study.max_output_bytes) + " bytes (raise \"limits\": {\"max_output_bytes\": N} or pass --force)");
         }
-        walk(decls, study.base, "", "", "/base");
+        UsualRangeNotes notes;
+        walk(decls, study.base, "", "", "/base", &notes);
         for (const auto& axis : study.axes) {
             if (axis.kind == Axis::Kind::cases) {
                 for (std::size_t k = 0; k < axis.cases.size(); ++k) {
-                    walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k));
+                    walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k), &notes);
                 }
                 continue;
             }
@@ -259,7 +298,7 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
                 for (std::size_t k = 0; k < param.values.size(); ++k) {
                     // a sampled value has no place of its own in the file: point at its [low, high]
                     walk(decls, param.values[k], pattern, param.path.text(),
-                         axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k));
+                         axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k), &notes);
                 }
             }
         }
@@ -306,6 +345,12 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
                     model_check(input, &axis, k);
                 }
             });
+        }
+        if (options.warnings) {
+            for (const auto& [pointer, text] : notes.messages()) {
+                auto [where, at] = study.locate(pointer);
+                options.warnings->push_back({where.string(), at, text});
+            }
         }
         return plan;
     } catch (const InputError& e) {

@@ -89,3 +89,38 @@ TEST(Validate, RunLimitNeedsForce) {
     EXPECT_THROW(sweep::validate_study(s, *model), sweep::FileInputError);
     EXPECT_EQ(sweep::validate_study(s, *model, {.force = true}).run_count(), 6u);
 }
+
+// Usual ranges: a value outside is accepted, with one warning per parameter naming the first value,
+// the range, the hint, and how many more values are outside.
+TEST(Validate, UsualRangeWarnsOncePerParameter) {
+    sweep::ParameterDecl angle;
+    angle.path = "angle_deg";
+    angle.unit = "deg";
+    angle.minimum = 0.0;
+    angle.usual_minimum = 90.0;
+    angle.usual_maximum = 270.0;
+    angle.usual_hint = "degrees, not radians";
+    // A model with only this parameter and no rules of its own.
+    struct Declared final : sweep::Model {
+        std::vector<sweep::ParameterDecl> decls;
+        std::string_view name() const override { return "declared"; }
+        std::string_view version() const override { return "1"; }
+        std::string_view description() const override { return "one parameter"; }
+        const std::vector<sweep::ParameterDecl>& parameters() const override { return decls; }
+        const std::vector<sweep::OutputDecl>& outputs() const override { static const std::vector<sweep::OutputDecl> none; return none; }
+        void check(const sweep::json&) const override {}
+        sweep::RunResult run(const sweep::json&, const sweep::RunContext&) const override { return {}; }
+    };
+    auto model = std::make_shared<Declared>();
+    model->decls = {angle};
+    const auto study = sweep::parse_study(
+        R"({"model": "declared", "base": {"angle_deg": 120}, "axes": [{"param": "angle_deg", "values": [100, 1.95, 2.5, 300]}]})",
+        "s.json");
+    std::vector<sweep::ValidationWarning> warnings;
+    sweep::validate_study(study, *model, {.warnings = &warnings});
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].file, "s.json");
+    EXPECT_EQ(warnings[0].pointer, "/axes/0/values/1");
+    EXPECT_EQ(warnings[0].message, "value 1.95 of \"angle_deg\" is outside the usual range 90 to 270 deg: degrees, not radians "
+                                   "(and 2 more values)");
+}

@@ -46,6 +46,14 @@ public:
         decl_.maximum_exclusive = range.max_exclusive;
         return *this;
     }
+    // The range the report was written for: outside it a value is accepted with a warning naming
+    // `hint` (the likely slip, e.g. "1.95 looks like radians").
+    ParameterBuilder& usually(double min, double max, std::string hint = "") {
+        decl_.usual_minimum = min;
+        decl_.usual_maximum = max;
+        decl_.usual_hint = std::move(hint);
+        return *this;
+    }
     ParameterBuilder& one_of(std::vector<std::string> choices) { decl_.choices = std::move(choices); return *this; }
     ParameterBuilder& doc(std::string description) { decl_.description = std::move(description); return *this; }
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "sweep/axes.hpp"
 #include "sweep/model.hpp"
@@ -10,12 +12,20 @@
 
 namespace sweep {
 
+// A value outside its usual range: "FILE: POINTER: warning: MESSAGE" as the CLI prints it.
+struct ValidationWarning {
+    std::string file, pointer, message;
+};
+
 struct ValidateOptions {
     bool force = false;  // allow more runs than the study's limit
     // model.check() is called on the first run's input varied one axis value at a time; past this
     // many values on one axis the rest are left to run time (recorded as invalid_input failures).
     std::size_t max_checked_values_per_axis = 100'000;
     unsigned threads = 0;  // for those checks: 0 = every core (the model's check must be thread-safe, as its run is)
+    // Receives one warning per parameter with a value outside the range its report was written for,
+    // in the order found. Null: not collected.
+    std::vector<ValidationWarning>* warnings = nullptr;
 };
 
 // Resolves the model, checks every swept path, value type and range, the base input and the
