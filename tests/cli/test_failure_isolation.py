@@ -28,14 +28,20 @@ class IsolationTest(TempDirTest):
         r = run(["run", path, "-o", out, "-j", "2", "--quiet"], binary=SWEEP)
         return r, out
 
-    def check(self, study, one_run_study, expected_failures, finite):
-        """Runs `study`; expected_failures: {run_id: (outcome, message regex)}; `finite`: outputs every
-        good run must have finite; one_run_study(i): the study of run i alone."""
+    def check(self, study, one_run_study, expected_failures, finite, expected_flagged=None):
+        """Runs `study`; expected_failures: {run_id: (outcome, message regex)}; expected_flagged the same
+        for flagged runs (status 3: numbers kept, reason in /failures); `finite`: outputs every good
+        (clean or flagged) run must have finite; one_run_study(i): the study of run i alone."""
+        expected_flagged = expected_flagged or {}
         r, out = self.run_study(study, "mixed")
         self.assertEqual(r.returncode, 1, "the study completes with some runs failed\n" + r.stderr)
         status, failures, outputs = read_runs(out)
         self.assertGreaterEqual(len(outputs), 15, "the output columns were found")
-        self.assertEqual(sorted(failures), sorted(expected_failures))
+        self.assertEqual(sorted(failures), sorted(list(expected_failures) + list(expected_flagged)))
+        for run_id, (code, pattern) in expected_flagged.items():
+            self.assertEqual(status[run_id], 3)
+            self.assertEqual(failures[run_id][0], code, failures[run_id][1])
+            self.assertRegex(failures[run_id][1], pattern)
         for run_id, (outcome, pattern) in expected_failures.items():
             self.assertEqual(status[run_id], 1)
             self.assertEqual(failures[run_id][0], outcome, failures[run_id][1])
@@ -45,12 +51,15 @@ class IsolationTest(TempDirTest):
         good = [i for i in range(len(status)) if i not in expected_failures]
         self.assertGreaterEqual(len(good), 2)
         for i in good:
-            self.assertEqual(status[i], 0, f"run {i}")
+            self.assertEqual(status[i], 3 if i in expected_flagged else 0, f"run {i}")
             for name in finite:
                 self.assertTrue(math.isfinite(outputs[name][i]), f"run {i} {name} = {outputs[name][i]}")
             _, alone = self.run_study(one_run_study(i), f"alone{i}")
             s1, f1, o1 = read_runs(alone)
-            self.assertEqual((s1, f1), ([0], {}), f"run {i} alone")
+            if i in expected_flagged:
+                self.assertEqual((s1, f1), ([3], {0: failures[i]}), f"run {i} alone")
+            else:
+                self.assertEqual((s1, f1), ([0], {}), f"run {i} alone")
             for name, values in outputs.items():
                 if name in o1:
                     self.assertTrue(same(values[i], o1[name][0]), f"run {i} {name}: {values[i]} in the study, {o1[name][0]} alone")
@@ -81,10 +90,14 @@ class Dymol(IsolationTest):
         finite = ["peak_load_1r_lb", "min_load_2l_lb", "load_coefficient_1l", "maysmeter_in", "steps", "mean_passes"]
         expected = {
             1: ("diverged", r"^state blew up at step 96 \(t = 1\.10564 s\): tire force \S+ lb exceeds 1000 x the vehicle "
-                            r"weight; time step 0\.011517 s, spacing 2\.027 in$"),
+                            r"weight; time step 0\.011517 s, spacing 2\.027 in; use a smaller profile\.spacing_in "
+                            r"\(e\.g\. 1\.0135 in: the time step is spacing / speed, and the Newmark method with beta = "
+                            r"1/6 needs steps well below the shortest natural period\)$"),
             2: ("not_converged", r"^Newmark iteration not converged at step 97 \(t = 0\.558577 s\): largest acceleration "
                                  r"change \S+ > CLOTOL 0\.01 after 31 passes; 2 steps hit the pass cap \(allowed 1\); "
-                                 r"time step 0\.00575852 s, spacing 2\.027 in$"),
+                                 r"time step 0\.00575852 s, spacing 2\.027 in; use a smaller profile\.spacing_in "
+                                 r"\(e\.g\. 1\.0135 in: the time step is spacing / speed, and the Newmark method with "
+                                 r"beta = 1/6 needs steps well below the shortest natural period\)$"),
         }
         _, outputs = self.check(zip_study("dymol", base, columns), lambda i: zip_study("dymol", base, columns, [i]),
                                 expected, finite)
@@ -124,8 +137,9 @@ class Train(IsolationTest):
 
 
 class Obstacle(IsolationTest):
-    """The M151 over a 15.75 in obstacle. OBS78B flags, without failing, flat ground (180 deg: flag 1)
-    and an approach angle + grade beyond vertical (flag 2, no physics: NaN clearance and forces); a
+    """The M151 over a 15.75 in obstacle. OBS78B marks flat ground (180 deg: flag 1, a clean row) and
+    an approach angle + grade beyond vertical (flag 2, no physics: NaN clearance and forces; a flagged
+    run, status 3); a
     2e6 in wide mound needs more than the 200000-position cap, a failed run (not_converged)."""
 
     def setUp(self):
@@ -138,10 +152,14 @@ class Obstacle(IsolationTest):
                    "grade_percent": [0, 0, 10, 0, 0, 0, -300, 0],
                    "obstacle.width_in": [29.88, 29.88, 29.88, 29.88, 2e6, 29.88, 29.88, 141.6]}
         expected = {4: ("not_converged", r"^more than 200000 positions \(STEP = 4\.5497 in, front wheel x = \S+ in\)$")}
+        beyond = r"^OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL: approach angle {} deg, grade {} %$"
+        flagged = {2: ("beyond_vertical", beyond.format(r"95\.000", r"10\.000")),
+                   5: ("beyond_vertical", beyond.format(r"90\.000", r"0\.000")),
+                   6: ("beyond_vertical", beyond.format(r"160\.000", r"-300\.000"))}
         status, outputs = self.check(zip_study("obstacle", base, columns),
                                      lambda i: zip_study("obstacle", base, columns, [i]), expected,
-                                     ["flag", "hovals_in", "avals_rad", "wvals_in", "positions", "vehicle_weight_lb"])
-        flags = [outputs["flag"][i] for i in range(8) if status[i] == 0]
+                                     ["flag", "hovals_in", "avals_rad", "wvals_in", "positions", "vehicle_weight_lb"], flagged)
+        flags = [outputs["flag"][i] for i in range(8) if status[i] in (0, 3)]
         self.assertEqual(flags, [0, 1, 2, 0, 2, 2, 0])
         physics = ["clrmin_in", "foomax_lb", "foo_lb", "step_in", "max_forces_ssq", "clrmin_position"]
         for i in (0, 1, 3, 7):  # normal and flat rows carry the physics

@@ -106,7 +106,10 @@ std::vector<ParameterDecl> build_parameters() {
     p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
     p.push_back(number("profile.measured.scale", "1").by_default(1.0).doc("multiplies the measured heights (XFAKE(8))"));
     p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from"));
-    p.push_back(number("speed_mph", "mph").above(0).doc("vehicle speed (SPEED, card 29); > 0 (the listing advises 6-65 mph)"));
+    // Listing comment before the first READ: "THE SPEED SHOULD BE LIMITED BETWEEN 6.0 AND 6E.0 M.P.H." (6E.0: OCR of 65.0).
+    p.push_back(number("speed_mph", "mph").above(0)
+                    .usually(6, 65, "the DYMOL listing limits SPEED to 6-65 mph; a speed in km/h is 1.6 times the mph value")
+                    .doc("vehicle speed (SPEED, card 29); > 0 (the listing advises 6-65 mph)"));
     p.push_back(number("time_limit_s", "s").by_default(10.0).above(0).doc("time limit of the run (TLIM, card 7); > 0"));
     p.push_back(integer("output_every_steps").by_default(2).at_least(1)
                     .doc("output (and Maysmeter sample) every N steps (IFREQ, set to 2 by DRIVER)"));

@@ -23,6 +23,18 @@ public:
     const std::vector<ParameterDecl>& parameters() const override { return parameter_declarations(); }
     const std::vector<OutputDecl>& outputs() const override { return output_declarations(); }
     const std::vector<SeriesDecl>& series() const override { return series_declarations(); }
+    const std::vector<OutcomeDecl>& outcomes() const override {
+        static const std::vector<OutcomeDecl> decls = {
+            {"not_converged", "failed",
+             "the Newmark iteration of a step still changed an acceleration by more than CLOTOL after the pass cap, on more "
+             "steps than solver.max_unconverged_steps allows; the message suggests a smaller profile.spacing_in",
+             "DYMOL listing, CLASS1: \"CHECK FOR CONVERGENCE\" of every acceleration against CLOTOL"},
+            {"diverged", "failed", "a non-finite state, or a tire force above 1000 times the vehicle weight",
+             "sweep (the listing has no test)"},
+            {"timeout", "failed", "the run's time budget ran out", "sweep"},
+        };
+        return decls;
+    }
     double default_time_budget_s() const override { return 120.0; }
 
     std::vector<Importer> importers() const override {

@@ -84,6 +84,15 @@ std::string fmt(double v) {
     return out.str();
 }
 
+// The time step is spacing / speed (DRIVER): a slow run takes long steps, and the report's Newmark
+// scheme (beta = 1/6, the linear-acceleration method) converges and stays stable only for steps
+// well below the shortest natural period (stable for h < 0.55 T_min). Halving the spacing halves h.
+std::string smaller_step_remedy(const Params& p) {
+    return "; use a smaller profile.spacing_in (e.g. " + fmt(0.5 * p.profile.spacing_in) +
+           " in: the time step is spacing / speed, and the Newmark method with beta = 1/6 needs steps well below the "
+           "shortest natural period)";
+}
+
 }  // namespace
 
 SimulationResult simulate(const Params& p, const WheelPaths& path, const RunContext& context,
@@ -244,7 +253,7 @@ SimulationResult simulate(const Params& p, const WheelPaths& path, const RunCont
             r.message = "state blew up at step " + std::to_string(i2) + " (t = " + fmt(static_cast<double>(i2) * h) +
                         " s): " + (finite ? "tire force " + fmt(worst_force) + " lb exceeds 1000 x the vehicle weight" :
                                             std::string("non-finite displacement, velocity or acceleration")) +
-                        "; time step " + fmt(h) + " s, spacing " + fmt(p.profile.spacing_in) + " in";
+                        "; time step " + fmt(h) + " s, spacing " + fmt(p.profile.spacing_in) + " in" + smaller_step_remedy(p);
             return r;
         }
         if (!converged) {
@@ -256,7 +265,7 @@ SimulationResult simulate(const Params& p, const WheelPaths& path, const RunCont
                             " > CLOTOL " + fmt(p.solver.tolerance) + " after " + std::to_string(passes) + " passes; " +
                             std::to_string(r.unconverged_steps) + " steps hit the pass cap (allowed " +
                             std::to_string(p.solver.max_unconverged_steps) + "); time step " + fmt(h) + " s, spacing " +
-                            fmt(p.profile.spacing_in) + " in";
+                            fmt(p.profile.spacing_in) + " in" + smaller_step_remedy(p);
                 return r;
             }
         }

@@ -97,7 +97,9 @@ std::vector<ParameterDecl> make_parameters() {
         number("terrain.friction.rear", "1").by_default(0.0).at_least(0).doc("FMU(2): read, never used by OBS78B"),
         number("terrain.friction.trailer", "1").by_default(0.0).at_least(0).doc("FMU(3): read, never used by OBS78B"),
         number("obstacle.height_in", "in").at_least(0).doc("OBH: obstacle height (mound) or depth (ditch), >= 0"),
-        number("obstacle.approach_angle_deg", "deg").above(0).below(360).doc("OBAA: angle between approach ground and face; < 180 mound, 180 flat, > 180 ditch"),
+        number("obstacle.approach_angle_deg", "deg").above(0).below(360)
+            .usually(90, 270, "angles are in degrees (90-270 for OBS78B obstacles: a face steeper than vertical is not an obstacle); "
+                              "a value below 6.3 looks like radians").doc("OBAA: angle between approach ground and face; < 180 mound, 180 flat, > 180 ditch"),
         number("obstacle.width_in", "in").at_least(0).doc("OBW: top width of a mound, bottom width of a ditch"),
         number("grade_percent", "%").by_default(0.0).between(-1000, 1000).doc("GRADE: predominant slope"),
         object("options").doc("switches for the uncertain readings (README.md)"),
@@ -138,6 +140,26 @@ std::vector<OutputDecl> make_outputs() {
     };
 }
 
+// What the report calls a normal row, and what it would not have printed as one.
+std::vector<OutcomeDecl> make_outcomes() {
+    return {
+        {"flat", "ok", "flag 1: flat ground (180 deg or zero height); CLRMIN, FOOMAX and FOO of level ground",
+         "OBS78B listing: OBGEOM divides by zero at 180 deg (E1); models/obstacle/README.md E9"},
+        {"beyond_vertical", "flagged",
+         "flag 2: |grade| + |180 - approach angle| >= 90 deg; no physics run, CLRMIN, FOOMAX and FOO are NaN",
+         "User's Guide Vol. II Sec. 4.3: \"OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL\" printed instead of a row (U20)"},
+        {"solver_failure", "flagged",
+         "flag 3: FORCES ended with a residual sum of squares above 100 at some position, or MOVEB's bogie/spridler "
+         "re-solves did not settle; the numbers are those gathered",
+         "OBS78B listing: \"EQSOL CANNOT SOLVE FORCE & MOMENT EQS.\" (D18)"},
+        {"moveb_aborted", "flagged",
+         "flag 3: MOVEB ended with SSQM above 100: the listing abandoned the obstacle and wrote no row; the numbers "
+         "are those gathered up to that position", "OBS78B listing, MOVEB return test (U14)"},
+        {"not_converged", "failed", "more than 200 000 positions without reaching the exit", "sweep (the listing has no cap)"},
+        {"diverged", "failed", "a non-finite vehicle state", "sweep"},
+    };
+}
+
 std::vector<SeriesDecl> make_series() {
     return {
         {"cg_x_in", "in", "prime-mover CG x' per position (ground-fixed frame)"},
@@ -162,6 +184,7 @@ public:
     const std::vector<ParameterDecl>& parameters() const override { return parameters_; }
     const std::vector<OutputDecl>& outputs() const override { return outputs_; }
     const std::vector<SeriesDecl>& series() const override { return series_; }
+    const std::vector<OutcomeDecl>& outcomes() const override { return outcomes_; }
     std::vector<Importer> importers() const override {
         std::vector<Importer> out{obs78b_vehicle_importer()};
 #if SWEEP_HAVE_OBSTACLE_TABLE
@@ -184,6 +207,7 @@ private:
     std::vector<ParameterDecl> parameters_ = make_parameters();
     std::vector<OutputDecl> outputs_ = make_outputs();
     std::vector<SeriesDecl> series_ = make_series();
+    std::vector<OutcomeDecl> outcomes_ = make_outcomes();
 };
 
 RunResult ObstacleModel::run(const json& input, const RunContext& context) const {
@@ -200,7 +224,11 @@ RunResult ObstacleModel::run(const json& input, const RunContext& context) const
                  r.message);
         return out;
     }
-    if (r.flag != RowFlag::normal) out.message = r.message;  // a flagged row: why
+    // Flags 2 and 3 are rows the listing did not print as numbers (Sec. 4.3 U20; D18, U14): kept as
+    // computed, but flagged. Flag 1 (flat ground) is a clean row.
+    if (r.flag == RowFlag::beyond_vertical) out.flag("beyond_vertical", r.message);
+    else if (r.flag == RowFlag::solver_failure) out.flag(r.moveb_aborted ? "moveb_aborted" : "solver_failure", r.message);
+    else if (r.flag != RowFlag::normal) out.message = r.message;
     out.set(out_clrmin, r.clrmin_in);
     out.set(out_foomax, r.foomax_lb);
     out.set(out_foo, r.foo_lb);

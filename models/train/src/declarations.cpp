@@ -27,6 +27,8 @@ const std::vector<ParameterDecl>& train_parameters() {
                             .doc(std::string(f.fortran) + ": " + std::string(f.description)));
         }
         d.push_back(number("impact_speed_mph", "mph").at_least(0)
+                        .usually(0, 15, "the report validates impacts up to 10 mph and its example runs at 12 mph; a speed "
+                                        "in km/h is 1.6 times the mph value")
                         .doc("SPEED: speed of cars 1..impacted_car-1 toward the standing cars"));
         d.push_back(integer("impacted_car").at_least(2).doc("IM: number of the first impacted (standing) car, 2..NC"));
         d.push_back(object("options").by_default(json::object()).doc("model options (IJK, IT, IC)"));
@@ -42,8 +44,12 @@ const std::vector<ParameterDecl>& train_parameters() {
         d.push_back(number("integration.t_start_s", "s").by_default(0.0).doc("PRMT(1): initial time"));
         d.push_back(number("integration.t_end_s", "s").by_default(0.8).doc("PRMT(2): final time (> t_start_s)"));
         d.push_back(number("integration.step_s", "s").by_default(0.002).above(0)
+                        .usually(1e-5, 0.01, "the report integrates with PRMT(3) = 0.002 s; a much larger increment "
+                                             "steps over the draft gear's travel")
                         .doc("PRMT(3): initial increment; RKGS takes double steps of twice this"));
         d.push_back(number("integration.accuracy", "1").by_default(0.1).above(0)
+                        .usually(1e-6, 1, "the report's example uses PRMT(4) = 0.1; a bound above 1 lets every step pass "
+                                          "RKGS's error test")
                         .doc("PRMT(4): upper error bound of the step-doubling test"));
         d.push_back(number("integration.print_step_s", "s").by_default(0.004).above(0)
                         .doc("ST1: print interval (>= 2 step_s); also when XCO and SPO advance, so results "
@@ -57,27 +63,27 @@ const std::vector<OutputDecl>& train_outputs() {
     static const std::vector<OutputDecl> decls = {
         {"impacted_coupler_peak_buff_force_kips", "kips",
          "most negative (compressive) force at the impacted coupler (cars IM-1, IM)", false, "peak_buff_force_kips"},
-        {"impacted_coupler_peak_buff_time_s", "s", "time of impacted_coupler_peak_buff_force_kips", false, ""},
+        {"impacted_coupler_peak_buff_time_s", "s", "time of impacted_coupler_peak_buff_force_kips (NaN: never in compression)", false, "", "never in compression"},
         {"impacted_coupler_peak_draft_force_kips", "kips",
          "most positive (tensile) force at the impacted coupler (0 when never in tension)", false, ""},
-        {"impacted_coupler_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", false, ""},
+        {"impacted_coupler_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", false, "", "never in tension"},
         {"coupler_{i}_peak_buff_force_kips", "kips", "most negative force P(i+1) of coupler i (cars i, i+1)", true, ""},
-        {"coupler_{i}_peak_buff_time_s", "s", "time of the peak buff force (NaN: never in compression)", true, ""},
+        {"coupler_{i}_peak_buff_time_s", "s", "time of the peak buff force (NaN: never in compression)", true, "", "never in compression"},
         {"coupler_{i}_peak_draft_force_kips", "kips", "most positive force of coupler i", true, ""},
-        {"coupler_{i}_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", true, ""},
+        {"coupler_{i}_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", true, "", "never in tension"},
         {"coupler_{i}_disengaged", "1", "ICD(i): 1 if the coupler offset exceeded the coupler height (override)", true,
          ""},
-        {"coupler_{i}_disengagement_time_s", "s", "time ICD(i) was raised (NaN: never)", true, ""},
+        {"coupler_{i}_disengagement_time_s", "s", "time ICD(i) was raised (NaN: never)", true, "", "never disengaged"},
         {"car_{i}_peak_front_truck_force_kips", "kips", "largest front truck vertical force FT(i)", true, ""},
         {"car_{i}_peak_rear_truck_force_kips", "kips", "largest rear truck vertical force RT(i)", true, ""},
         {"car_{i}_front_truck_liftoff_time_s", "s",
-         "first accepted time the body left the front truck spring (FT = 0; NaN: never)", true, ""},
-        {"car_{i}_rear_truck_liftoff_time_s", "s", "same for the rear truck (NaN: never)", true, ""},
+         "first accepted time the body left the front truck spring (FT = 0; NaN: never)", true, "", "never lifted off"},
+        {"car_{i}_rear_truck_liftoff_time_s", "s", "same for the rear truck (NaN: never)", true, "", "never lifted off"},
         {"car_{i}_front_truck_separation_time_s", "s",
-         "time IFT(i) was raised: lift past the bolster pin length (NaN: never)", true, ""},
-        {"car_{i}_rear_truck_separation_time_s", "s", "time IRT(i) was raised (NaN: never)", true, ""},
+         "time IFT(i) was raised: lift past the bolster pin length (NaN: never)", true, "", "never separated"},
+        {"car_{i}_rear_truck_separation_time_s", "s", "time IRT(i) was raised (NaN: never)", true, "", "never separated"},
         {"car_{i}_max_lading_displacement_in", "in",
-         "largest |xL - x| of the lading relative to its car (lading options; NaN otherwise)", true, ""},
+         "largest |xL - x| of the lading relative to its car (lading options; NaN otherwise)", true, "", "no lading degree of freedom"},
         {"car_{i}_final_velocity_in_per_s", "in/s", "body velocity dx/dt at t_end_s (negative = toward -x)", true, ""},
         {"derivative_calls", "1", "FCT calls made by RKGS", false, ""},
         {"step_halvings", "1", "halvings forced by the RKGS error test (beyond the one per step doubling)", false, ""},

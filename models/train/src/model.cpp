@@ -1,6 +1,8 @@
 // The train model as the engine sees it: declarations, check(), run() and the train-deck importer.
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include "models/train/declarations.hpp"
 #include "models/train/deck.hpp"
@@ -111,6 +113,31 @@ void put_scalars(RunResult& result, const Simulation& sim, const Problem& proble
     result.set(accepted_steps, static_cast<double>(sim.rkgs.stats.accepted_steps));
 }
 
+// A coupler or truck force beyond 1000 times the whole consist's weight is no impact force but an
+// integration that went astray (e.g. an increment far above the report's 0.002 s with an error bound
+// that accepts every step): sweep's own bound, as DYMOL's blow-up test, not the report's.
+std::optional<std::string> implausible_force(const Simulation& sim, const Problem& problem) {
+    double consist_kips = 0.0;
+    for (const Car& c : problem.cars) consist_kips += c.weight_kips + c.lading_weight_kips + 2.0 * c.truck_weight_kips;
+    const double bound = 1000.0 * consist_kips;
+    auto message = [&](const std::string& what, double force) {
+        return what + " reached " + format(force) + " kips, more than 1000 times the consist's weight (" + format(consist_kips) +
+               " kips): the integration went astray; use a smaller integration.step_s or accuracy (the report's example: " +
+               "0.002 s and 0.1)";
+    };
+    for (std::size_t k = 0; k < sim.couplers.size(); ++k) {
+        const auto& c = sim.couplers[k];
+        const double peak = std::max(std::fabs(c.buff.value), std::fabs(c.draft.value));
+        if (!(peak <= bound)) return message("coupler " + std::to_string(k + 1) + " force", peak);
+    }
+    for (std::size_t k = 0; k < sim.cars.size(); ++k) {
+        const auto& c = sim.cars[k];
+        const double peak = std::max(std::fabs(c.peak_front_truck_kips), std::fabs(c.peak_rear_truck_kips));
+        if (!(peak <= bound)) return message("car " + std::to_string(k + 1) + " truck force", peak);
+    }
+    return std::nullopt;
+}
+
 class TrainModel final : public Model {
 public:
     std::string_view name() const override { return "train"; }
@@ -122,6 +149,19 @@ public:
     const std::vector<ParameterDecl>& parameters() const override { return train_parameters(); }
     const std::vector<OutputDecl>& outputs() const override { return train_outputs(); }
     const std::vector<SeriesDecl>& series() const override { return train_series(); }
+    const std::vector<OutcomeDecl>& outcomes() const override {
+        static const std::vector<OutcomeDecl> decls = {
+            {"step_underflow", "failed", "RKGS IHLF = 11: the step-doubling error stayed above PRMT(4) after 10 bisections",
+             "FRA/ORD-76/278 Sec. 5 (RKGS): \"If IHLF becomes greater than 10, Subroutine RKGSM returns with error message IHLF = 11\""},
+            {"error", "failed", "RKGS IHLF = 12 or 13: a zero increment, or one of the wrong sign",
+             "FRA/ORD-76/278 Sec. 5 (RKGS): IHLF = 12 (PRMT(3) = 0), 13 (SIGN(PRMT(3)) != SIGN(PRMT(2) - PRMT(1)))"},
+            {"diverged", "failed",
+             "a non-finite state, or a coupler or truck force above 1000 times the consist's weight (an integration gone astray)",
+             "sweep (the report has no test)"},
+            {"timeout", "failed", "the run's time budget ran out", "sweep"},
+        };
+        return decls;
+    }
     std::vector<Importer> importers() const override {
         return {Importer{"train-deck", "Yin's card-image input deck (6I5 card, 8F10.0 cards) into a train study",
                          [](const std::filesystem::path& file) { return import_deck(file); }}};
@@ -156,6 +196,10 @@ public:
         case RkgsStatus::stopped:
             result.fail(Outcome::error, "RKGS stopped with IHLF = " + std::to_string(int(sim.rkgs.status)) +
                                             " at t = " + format(sim.rkgs.x) + " s");
+            return result;
+        }
+        if (const auto why = implausible_force(sim, problem)) {
+            result.fail(Outcome::diverged, *why);
             return result;
         }
         put_scalars(result, sim, problem);
