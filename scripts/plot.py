@@ -76,8 +76,17 @@ def number(value):
     return {"true": "yes", "false": "no"}.get(value, str(value))
 
 
-def failed_note(failed):
-    return f"{failed} failed run{'s' * (failed != 1)} skipped" if failed else "no failed runs"
+STATUS_NAMES = {0: "ok", 1: "failed", 2: "not run", 3: "flagged"}
+
+
+def failed_note(df):
+    """What was left out: failed, flagged (completed, numbers not reliable) and not-run runs."""
+    counts = df["status"].value_counts()
+    parts = [f"{int(counts[code])} {STATUS_NAMES[code]}" for code in (1, 3, 2) if counts.get(code, 0)]
+    if not parts:
+        return "no failed or flagged runs"
+    total = sum(int(counts.get(code, 0)) for code in (1, 2, 3))
+    return ", ".join(parts) + f" run{'s' * (total != 1)} left out"
 
 
 def save(fig, out_dir, name, description):
@@ -179,14 +188,15 @@ def cell_text(value):
 
 
 def table_grid(rows, height, angle, heights, angles, column):
-    """(values, failed) over heights x angles; NaN where a run failed or is missing."""
+    """(values, why) over heights x angles; NaN and the status name ("failed", "flagged", "not run")
+    where a run is not a clean one, "" elsewhere."""
     grid = np.full((len(heights), len(angles)), np.nan)
-    failed = np.zeros(grid.shape, dtype=bool)
+    why = np.full(grid.shape, "", dtype=object)
     for h, a, status, v in zip(rows[height], rows[angle], rows["status"], rows[column]):
         i, j = heights.index(h), angles.index(a)
-        failed[i, j] = status != 0
+        why[i, j] = "" if status == 0 else STATUS_NAMES.get(int(status), "failed")
         grid[i, j] = v if status == 0 else np.nan
-    return grid, failed
+    return grid, why
 
 
 def plot_nrmm(df, path, out_dir, stem):
@@ -218,7 +228,7 @@ def plot_nrmm(df, path, out_dir, stem):
                 for j in range(len(angles)):
                     if bad[i, j]:
                         ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, hatch="xxx", color="0.55"))
-                        ax.text(j, i, "failed", ha="center", va="center", fontsize=7,
+                        ax.text(j, i, bad[i, j], ha="center", va="center", fontsize=7,
                                 bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none"))
                     elif np.isfinite(grid[i, j]):
                         r, g, b, _ = cmap(norm(grid[i, j]))
@@ -238,10 +248,10 @@ def plot_nrmm(df, path, out_dir, stem):
                     [t for t in locator.tick_values(0.0, vmax) if 0 <= t <= vmax]
             bar.set_ticks(ticks)
             bar.ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-        fig.suptitle(f"{df.attrs['study'].get('name', stem)}: {title}\n{failed_note(failed)}"
-                     + ("; failed cells hatched" if failed else ""), fontsize=10)
+        fig.suptitle(f"{df.attrs['study'].get('name', stem)}: {title}\n{failed_note(df)}"
+                     + ("; their cells hatched" if failed else ""), fontsize=10)
         written.append(save(fig, out_dir, f"{stem}-{column.split('_')[0]}.png",
-                            f"nrmm {column} of {path}: {failed_note(failed)}"))
+                            f"nrmm {column} of {path}: {failed_note(df)}"))
     return written
 
 
@@ -320,10 +330,10 @@ def plot_impact(df, path, out_dir, stem):
     ax.set_ylabel(with_unit("peak buff (compressive) force at the impacted coupler", unit_of(df, force)))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="upper left", title_fontsize=8,
-              title=f"{failed_note(failed)}; curves within 0.1 % of the force range drawn once")
+              title=f"{failed_note(df)}; curves within 0.1 % of the force range drawn once")
     ax.set_title(f"{df.attrs['study'].get('name', stem)}: impacted-coupler force vs impact speed")
     curves = " | ".join(h.get_label().replace("\n", " & ") for h in ax.get_lines())
-    return [save(fig, out_dir, f"{stem}-impact.png", f"impact of {path}: {failed_note(failed)}; {len(merged)} curves: {curves}")]
+    return [save(fig, out_dir, f"{stem}-impact.png", f"impact of {path}: {failed_note(df)}; {len(merged)} curves: {curves}")]
 
 
 def plot_dlc(df, path, out_dir, stem):
@@ -380,11 +390,11 @@ def plot_dlc(df, path, out_dir, stem):
     fig.tight_layout(rect=(0, bottom, 1, top))
     if seen:
         fig.legend(seen.values(), seen.keys(), loc="lower center", ncol=min(len(seen), 6), fontsize=8,
-                   title=failed_note(failed), title_fontsize=8, frameon=False)
+                   title=failed_note(df), title_fontsize=8, frameon=False)
     fig.suptitle(f"{df.attrs['study'].get('name', stem)}: dynamic load coefficient vs speed\n"
                  f"(peak / static wheel load, largest of wheels {wheels})", fontsize=10)
     shape = f"{len(panel_keys)} panels x {len(line_keys)} lines"
-    return [save(fig, out_dir, f"{stem}-dlc.png", f"dlc of {path}: {failed_note(failed)}; {shape}")]
+    return [save(fig, out_dir, f"{stem}-dlc.png", f"dlc of {path}: {failed_note(df)}; {shape}")]
 
 
 # ---- series: one run's history -------------------------------------------------------------------

@@ -4,6 +4,7 @@
     import sys; sys.path.insert(0, "scripts")
     import sweep_results
     df = sweep_results.load("results/m151-obstacle.h5")      # one row per run, run_id order
+    df[df.status_name == "ok"]                                # clean runs ("failed", "flagged", "not run")
     df.attrs["units"]["clrmin_in"]                             # -> "in"
     x = sweep_results.series("out.h5", "coupler_force_kips", run_id=3)
 
@@ -14,6 +15,11 @@ import json
 import h5py
 import numpy as np
 import pandas as pd
+
+
+# /runs/status codes. flagged: the run completed and its numbers are stored as the original program
+# would have printed them, but the model says they are not reliable (reason in "failure").
+STATUS_NAMES = {0: "ok", 1: "failed", 2: "not run", 3: "flagged"}
 
 
 def _text(value):
@@ -38,11 +44,17 @@ def load(path, columns=None):
         order = ["run_id", "point_hash", "status", "wall_s"]
         ordered = [n for n in order if n in data] + sorted(n for n in data if n not in order)
         frame = pd.DataFrame({n: data[n] for n in ordered})
-        if "failures" in f and "status" in frame:
-            ids = f["failures/run_id"][()]
+        if "status" in frame:
+            frame["status_name"] = pd.Categorical([STATUS_NAMES.get(int(v), "unknown") for v in frame["status"]],
+                                                  categories=list(STATUS_NAMES.values()) + ["unknown"])
+        if "failures" in f and "status" in frame and "run_id" in frame:
+            ids = f["failures/run_id"][()].tolist()
             messages = [_text(m) for m in f["failures/message"][()]]
-            by_id = dict(zip(ids.tolist(), messages))
+            codes = [_text(c) for c in f["failures/outcome"][()]] if "outcome" in f["failures"] else [""] * len(ids)
+            by_id = dict(zip(ids, messages))
+            code_by_id = dict(zip(ids, codes))
             frame["failure"] = [by_id.get(int(r), "") for r in frame["run_id"]]
+            frame["failure_code"] = [code_by_id.get(int(r), "") for r in frame["run_id"]]
         frame.attrs["units"] = units
         frame.attrs["roles"] = roles
         frame.attrs["descriptions"] = descriptions

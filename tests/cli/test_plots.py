@@ -128,23 +128,28 @@ class Plots(unittest.TestCase):
         blue = ((clrmin[..., 2] > 0.5) & (clrmin[..., 0] < 0.3)).mean()
         self.assertGreater(red, 0.003)
         self.assertGreater(blue, 0.05)
-        self.assertEqual(self.description(paths[0]), f"nrmm clrmin_in of {self.results['nrmm']}: no failed runs")
+        self.assertEqual(self.description(paths[0]), f"nrmm clrmin_in of {self.results['nrmm']}: no failed or flagged runs")
 
     def test_nrmm_failed_run_is_said(self):
+        # 100 in obstacles: two time out (failed), four end with a solver failure (flagged, OBS78B's
+        # "EQSOL CANNOT SOLVE"): neither is drawn as a value
         with h5py.File(self.results["nrmm-failing"], "r") as f:
-            self.assertEqual(list(f["failures/run_id"][()]), [69, 70])
+            status = f["runs/status"][()]
+            self.assertEqual([int(i) for i in np.flatnonzero(status == 1)], [69, 70])
+            self.assertEqual([int(i) for i in np.flatnonzero(status == 3)], [48, 49, 50, 71])
+            self.assertEqual(list(f["failures/run_id"][()]), [48, 49, 50, 69, 70, 71])
         paths = self.written(self.plot("nrmm-failing"))
         self.assertEqual(len(paths), 2)
         for p in paths:
             self.assert_png(p, min_width=1800, min_height=450)
-            self.assertTrue(self.description(p).endswith(": 2 failed runs skipped"), self.description(p))
+            self.assertTrue(self.description(p).endswith(": 2 failed, 4 flagged runs left out"), self.description(p))
 
     def test_impact_force_vs_speed(self):
         paths = self.written(self.plot("impact", "--kind", "impact"))
         self.assertEqual(paths, [os.path.join(self.dir, "png", "impact-impact.png")])
         self.assert_png(paths[0])
         description = self.description(paths[0])
-        self.assertTrue(description.startswith(f"impact of {self.results['impact']}: no failed runs; "), description)
+        self.assertTrue(description.startswith(f"impact of {self.results['impact']}: no failed or flagged runs; "), description)
         # every consist is named once, with both IC values; consists whose peaks coincide share a curve
         curves = description.split(" curves: ")[1].split(" | ")
         self.assertEqual(int(description.split("; ")[1].split()[0]), len(curves))
@@ -166,19 +171,20 @@ class Plots(unittest.TestCase):
             "2×tank-loaded, impacted car 2 (impacted end coupled: no)"]))
 
     def test_failed_runs_are_counted(self):
-        # a copy of the real impact and dlc results with three runs marked failed (status 1):
-        # those models' example studies have no failing runs
+        # a copy of the real impact and dlc results with two runs marked failed (status 1) and one
+        # flagged (status 3): those models' example studies have no failing runs
         for key in ("impact", "dlc"):
             doctored = os.path.join(self.dir, key + "-doctored.h5")
             shutil.copyfile(self.results[key], doctored)
             with h5py.File(doctored, "r+") as f:
                 status = f["runs/status"][()]
-                status[[3, 7, 11]] = 1
+                status[[3, 7]] = 1
+                status[11] = 3
                 f["runs/status"][...] = status
             result = run(["plot", doctored, "-o", os.path.join(self.dir, "doctored")], binary=SWEEP, check=0)
             (path,) = self.written(result)
             self.assert_png(path)
-            self.assertTrue(self.description(path).startswith(f"{key} of {doctored}: 3 failed runs skipped; "), self.description(path))
+            self.assertTrue(self.description(path).startswith(f"{key} of {doctored}: 2 failed, 1 flagged runs left out; "), self.description(path))
             if key == "impact":  # a failed point leaves a gap in its curve, not a curve of its own
                 self.assertIn("; 3 curves: ", self.description(path))
 
@@ -187,7 +193,7 @@ class Plots(unittest.TestCase):
         self.assertEqual(paths, [os.path.join(self.dir, "png", "dlc-dlc.png")])
         # 4 ramp rises x 4 rail heights: 16 panels, so a tall figure
         self.assert_png(paths[0], min_width=1200, min_height=1000)
-        self.assertEqual(self.description(paths[0]), f"dlc of {self.results['dlc']}: no failed runs; 16 panels x 3 lines")
+        self.assertEqual(self.description(paths[0]), f"dlc of {self.results['dlc']}: no failed or flagged runs; 16 panels x 3 lines")
 
     def test_series_of_one_run(self):
         cases = [("nrmm-series", "clearance_in", "3"), ("impact-series", "coupler_force_kips", "5"),
