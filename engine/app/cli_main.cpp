@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include "cli.hpp"
+#include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/validate.hpp"
 
@@ -13,7 +14,9 @@ void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict
         const auto& w = warnings.front();
         throw FileInputError(w.file, w.pointer, w.message + " (an error under --strict)");
     }
-    for (const auto& w : warnings) std::cerr << "sweep: " << w.file << ": " << w.pointer << ": warning: " << w.message << '\n';
+    for (const auto& w : warnings) {
+        std::cerr << "sweep: " << printable(w.file) << ": " << printable(w.pointer) << ": warning: " << printable(w.message) << '\n';
+    }
 }
 
 int sweep_main(int argc, char** argv, const Registry& registry) {
@@ -47,19 +50,19 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "sweep: " << e.what() << " (see sweep --help)\n";
+        std::cerr << "sweep: " << printable(e.what()) << " (see sweep --help)\n";
         return Exit::bad_input;
     } catch (const FileInputError& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     } catch (const InputError& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     } catch (const OutputError& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     } catch (const std::exception& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     }
     return context.exit_code;

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/journal.hpp"
 #include "sweep/results.hpp"
@@ -19,7 +20,7 @@ void journal_info(const std::filesystem::path& folder) {
     const auto& m = j.manifest;
     const auto rows = Selection{m.value("run_count", 0ull), m.value("shard_index", 0ull), m.value("shard_count", 1ull)}.rows();
     std::cout << "journal    " << folder.string() << " (partial: the final file is assembled when every run is done)\n";
-    std::cout << "study      " << m["study"].value("name", std::string()) << " (sha256 " << m.value("study_sha256", std::string()).substr(0, 16)
+    std::cout << "study      " << printable(m["study"].value("name", std::string())) << " (sha256 " << m.value("study_sha256", std::string()).substr(0, 16)
               << ")\n";
     std::cout << "model      " << m.value("model", std::string()) << " " << m.value("model_version", std::string()) << '\n';
     std::cout << "runs       " << j.durable << " of " << rows << " done (" << j.failed << " failed) in " << j.batches << " batches, "
@@ -64,7 +65,7 @@ void print_reasons(const ResultsTable& table, std::uint64_t failed, std::uint64_
     for (auto& g : groups) {
         std::sort(g.ids.begin(), g.ids.end());
         std::cout << "  " << to_string(static_cast<RunStatus>(g.status)) << " " << g.ids.size() << (g.ids.size() == 1 ? " run" : " runs")
-                  << " (run " << id_ranges(g.ids) << ") " << g.code << ": " << g.message << '\n';
+                  << " (run " << id_ranges(g.ids) << ") " << printable(g.code) << ": " << printable(g.message) << '\n';
     }
 }
 
@@ -74,7 +75,7 @@ void info(const std::string& path, bool failures) {
     if (!std::filesystem::exists(path) && std::filesystem::is_directory(journal)) return journal_info(journal);
     const ResultsSummary s = read_summary(path);
     const std::string name = s.study.value("name", std::string());
-    std::cout << "study      " << name << " (sha256 " << s.study_sha256.substr(0, 16) << ")\n";
+    std::cout << "study      " << printable(name) << " (sha256 " << s.study_sha256.substr(0, 16) << ")\n";
     std::cout << "model      " << s.model << " " << s.model_version << '\n';
     std::cout << "runs       " << s.rows << " in this file of " << s.run_count << " in the study: " << s.ok << " ok, " << s.flagged
               << " flagged, " << s.failed << " failed, " << s.not_run << " not run\n";
@@ -84,7 +85,7 @@ void info(const std::string& path, bool failures) {
               << ", " << attr("wall_s") << " s on " << attr("threads") << " threads, shard " << attr("shard") << '\n';
     std::cout << "build      sweep " << attr("sweep_version") << " commit " << attr("git_commit")
               << (attr("git_dirty") == "1" ? " (dirty)" : "") << ", " << attr("compiler") << " " << attr("build_type") << '\n';
-    std::cout << "command    " << attr("command_line") << '\n';
+    std::cout << "command    " << printable(attr("command_line")) << '\n';
 
     const ResultsTable table = read_table(path);
     if (const auto* wall = table.column("wall_s")) {
@@ -100,7 +101,7 @@ void info(const std::string& path, bool failures) {
     }
     std::cout << "columns (" << s.columns.size() << ")\n";
     for (const auto& c : s.columns) {
-        std::cout << "  " << c.name << " [" << c.units << "] " << c.role << ": " << c.description << '\n';
+        std::cout << "  " << printable(c.name) << " [" << printable(c.units) << "] " << c.role << ": " << printable(c.description) << '\n';
     }
     if (failures) print_reasons(table, s.failed, s.flagged);
 }

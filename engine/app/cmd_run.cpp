@@ -1,12 +1,14 @@
 // sweep run STUDY.json [-o OUT.h5] [-j N] [--force] [--shard K/N] [--quiet] [--fail-fast]
 #include <chrono>
 #include <csignal>
+#include <unistd.h>
 #include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "cli.hpp"
+#include "printable.hpp"
 #include "progress.hpp"
 #include "sweep/error.hpp"
 #include "sweep/journal.hpp"
@@ -24,6 +26,10 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 
 extern "C" void on_interrupt(int) {
+    // write(2) is async-signal-safe; the runs in progress finish (their results are kept)
+    static const char note[] = "\nsweep: interrupted: finishing the runs in progress, then writing the journal "
+                               "(Ctrl-C again to stop at once)\n";
+    if (!g_interrupted) static_cast<void>(::write(STDERR_FILENO, note, sizeof note - 1));
     g_interrupted = true;
     std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
     std::signal(SIGTERM, SIG_DFL);
@@ -208,13 +214,13 @@ void run(const RunArgs& args, Context& context) {
     }
 
     if (args.quiet && (summary.failed > 0 || summary.flagged > 0 || report.not_run > 0)) {
-        std::cerr << "sweep: " << study.name << ": " << summary.flagged << " flagged, " << summary.failed << " failed, " << report.not_run
-                  << " not run of " << selection.rows() << " runs (sweep info " << out.string() << " --failures)\n";
+        std::cerr << "sweep: " << printable(study.name) << ": " << summary.flagged << " flagged, " << summary.failed << " failed, " << report.not_run
+                  << " not run of " << selection.rows() << " runs (sweep info " << printable(out.string()) << " --failures)\n";
     }
     if (!args.quiet) {
-        std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
+        std::cerr << "sweep: " << printable(study.name) << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
                   << summary.flagged << " flagged, " << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
-                  << summary.threads << " threads -> " << out.string() << " (loading " << load_s << " s, validation " << validate_s
+                  << summary.threads << " threads -> " << printable(out.string()) << " (loading " << load_s << " s, validation " << validate_s
                   << " s, writing the results file " << seconds_since(assembly_started) << " s; peak memory " << peak_memory_mib()
                   << " MiB)\n";
     }

@@ -144,7 +144,11 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
     const Selection selection = options.selection;
     const std::uint64_t rows = selection.rows();
     const double budget = options.time_budget_s.value_or(study.time_budget_s.value_or(model.default_time_budget_s()));
-    const auto budget_duration = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(budget));
+    // A positive budget is at least one clock tick (1e-10 s would round to zero, which means no
+    // budget), and one past ~30 years is none (the cast would overflow).
+    auto budget_duration = budget > 1e9 ? clock::duration::zero()
+                                        : std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(budget));
+    if (budget > 0 && budget <= 1e9 && budget_duration.count() == 0) budget_duration = clock::duration(1);
 
     std::atomic<std::uint64_t> next_row{0};
     std::atomic<bool> stop{false};

@@ -1,0 +1,34 @@
+// Text from studies, files and models on its way to a terminal: control characters (ESC, CR,
+// newlines, ...) are shown as escapes so that a hostile name cannot move the cursor, recolour or
+// overwrite what sweep prints.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+namespace sweep::cli {
+
+inline std::string printable(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte != 0x7f) {
+            out += c;
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else {
+            char escape[5];
+            std::snprintf(escape, sizeof escape, "\\x%02x", byte);
+            out += escape;
+        }
+    }
+    return out;
+}
+
+}  // namespace sweep::cli
