@@ -3,9 +3,21 @@
 #include <malloc.h>
 
 #include "cli.hpp"
+#include "printable.hpp"
 #include "sweep/error.hpp"
+#include "sweep/validate.hpp"
 
 namespace sweep::cli {
+
+void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict) {
+    if (strict && !warnings.empty()) {
+        const auto& w = warnings.front();
+        throw FileInputError(w.file, w.pointer, w.message + " (an error under --strict)");
+    }
+    for (const auto& w : warnings) {
+        std::cerr << "sweep: " << printable(w.file) << ": " << printable(w.pointer) << ": warning: " << printable(w.message) << '\n';
+    }
+}
 
 int sweep_main(int argc, char** argv, const Registry& registry) {
     // Freed memory stays with malloc for reuse instead of going back to the kernel: every HDF5 file
@@ -38,19 +50,19 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "sweep: " << e.what() << " (see sweep --help)\n";
+        std::cerr << "sweep: " << printable(e.what()) << " (see sweep --help)\n";
         return Exit::bad_input;
     } catch (const FileInputError& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     } catch (const InputError& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     } catch (const OutputError& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     } catch (const std::exception& e) {
-        std::cerr << "sweep: " << e.what() << '\n';
+        std::cerr << "sweep: " << printable(e.what()) << '\n';
         return Exit::bad_input;
     }
     return context.exit_code;
