@@ -5,7 +5,7 @@ find_package(benchmark QUIET)
 # Python is Debian's interpreter: it has h5py, pandas and matplotlib.
 set(SWEEP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with h5py and pandas")
 
-foreach(dir support unit cli e2e fuzz)
+foreach(dir support unit cli e2e fuzz golden)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
