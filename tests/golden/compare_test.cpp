@@ -5,8 +5,11 @@
 
 #include <bit>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include "answer_file.hpp"
 #include "compare.hpp"
@@ -16,6 +19,15 @@ namespace {
 using golden::AnswerFile;
 using golden::Difference;
 using golden::Record;
+
+const std::filesystem::path golden_dir = SWEEP_GOLDEN_DIR;
+
+AnswerFile stored_file(const std::string& stem) {
+    std::ifstream in(golden_dir / (stem + ".txt"), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return golden::parse(text.str(), stem + ".txt");
+}
 
 // A small file: one run with two scalars and a full and a digested series.
 AnswerFile sample() {
@@ -32,6 +44,38 @@ AnswerFile sample() {
 }
 
 double one_ulp(double v, bool up) { return std::nextafter(v, up ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity()); }
+
+enum class Coverage { every_value, ends };  // ends: the first and last record; a series' first, middle, last value
+
+// Perturbs each value in turn by one ulp (alternately up and down), compares, restores; every
+// perturbation must give exactly one difference, at that value's line.
+void expect_every_ulp_reported(AnswerFile& stored, const AnswerFile& current, Coverage coverage) {
+    int checked = 0;
+    auto check = [&](double& value, int line, const std::string& case_name) {
+        if (std::isnan(value)) return;  // no neighbours (NaN to a number: SignOfZeroMattersButNotThatOfNan)
+        const double kept = value;
+        value = one_ulp(kept, checked % 2 == 0);
+        const auto d = golden::compare(stored, current);
+        ASSERT_EQ(d.size(), 1u) << case_name << " line " << line;
+        EXPECT_EQ(d[0].line, line);
+        EXPECT_EQ(d[0].case_name, case_name);
+        value = kept;
+        ++checked;
+    };
+    const bool all = coverage == Coverage::every_value;
+    for (std::size_t k = 0; k < stored.records.size(); ++k) {
+        if (!all && k != 0 && k + 1 != stored.records.size()) continue;
+        Record& r = stored.records[k];
+        for (golden::Scalar& s : r.scalars) check(s.value, s.line, r.name);
+        for (golden::Series& s : r.series) {
+            if (s.digest || s.values.empty()) continue;
+            const std::size_t n = s.values.size();
+            for (std::size_t i = 0; i < n; ++i)
+                if (all || i == 0 || i == n / 2 || i == n - 1) check(s.values[i], s.line + 1 + static_cast<int>(i), r.name);
+        }
+    }
+    EXPECT_GT(checked, 0);
+}
 
 TEST(GoldenFormat, EveryBitSurvivesTheText) {
     std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1.0 / 3.0, 386.4, 17.6, 1e300, -1e-300,
@@ -57,6 +101,27 @@ TEST(GoldenFormat, EveryBitSurvivesTheText) {
     EXPECT_EQ(golden::format_value(std::nan("")), "nan");
     EXPECT_TRUE(std::isnan(golden::parse_value("nan")));
     EXPECT_EQ(golden::format_value(-0.0), "-0");
+}
+
+TEST(GoldenCompare, OneUlpOfAnyValueOfTheM151LegacyFileIsReported) {
+    AnswerFile stored = stored_file("obstacle-m151-legacy");
+    ASSERT_EQ(stored.records.size(), 72u);
+    const AnswerFile current = stored;
+    ASSERT_TRUE(golden::compare(stored, current).empty());
+    expect_every_ulp_reported(stored, current, Coverage::every_value);
+}
+
+TEST(GoldenCompare, OneUlpOfTheFirstAndLastRunOfEveryAnswerFileIsReported) {
+    // Every scalar of the first and last case, and the first, middle and last value of their whole
+    // series, in the other files.
+    for (const char* stem : {"train-figure8-deck", "train-impact-speed-consist", "dymol-reference-decks",
+                             "obstacle-m151-tight", "obstacle-m60a1-legacy", "obstacle-m60a1-tight"}) {
+        SCOPED_TRACE(stem);
+        AnswerFile stored = stored_file(stem);
+        ASSERT_FALSE(stored.records.empty());
+        const AnswerFile current = stored;
+        expect_every_ulp_reported(stored, current, Coverage::ends);
+    }
 }
 
 TEST(GoldenCompare, OneUlpInTheWrittenTextIsReportedWithFileCaseOutputAndBothValues) {
