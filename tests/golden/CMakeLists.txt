@@ -20,3 +20,11 @@ add_executable(golden_compare_test compare_test.cpp)
 target_link_libraries(golden_compare_test PRIVATE golden_support GTest::gtest_main sweep_warnings)
 target_compile_definitions(golden_compare_test PRIVATE SWEEP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(golden_compare_test PROPERTIES LABELS "golden")
+
+# The obstacle model's restated hybrj against Eigen's HybridNonLinearSolver on real OBS78B systems.
+if(TARGET sweep_model_obstacle)
+  add_executable(golden_hybrid_test hybrid_vs_eigen_test.cpp obstacle_systems.cpp)
+  target_link_libraries(golden_hybrid_test PRIVATE sweep_model_obstacle Eigen3::Eigen GTest::gtest_main sweep_warnings)
+  target_compile_definitions(golden_hybrid_test PRIVATE SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(golden_hybrid_test PROPERTIES LABELS "golden")
+endif()
