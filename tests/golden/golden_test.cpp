@@ -69,6 +69,7 @@ void check_answer_set(const std::string& stem) {
     const std::string label = "tests/golden/data/" + stem + ".txt";
     const std::string text = golden::write(current);
     if (update_mode) {
+        ASSERT_FALSE(::testing::Test::HasFailure()) << "not written: " << file.string();
         if (fs::exists(file) && read_text(file) == text) {
             std::cout << "unchanged " << file.string() << "\n";
             return;
