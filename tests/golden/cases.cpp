@@ -194,7 +194,8 @@ sweep::RunResult run_like_the_engine(const sweep::Model& model, const json& inpu
 Record record_of(const sweep::Model& model, const sweep::RunResult& result, const std::string& name, Histories histories) {
     Record r;
     r.name = name;
-    r.outcome = std::string(sweep::to_string(result.outcome));
+    // a flagged run's code stands beside its outcome: a change of flag shows as a change of outcome
+    r.outcome = result.flagged() ? "flagged " + result.flag_code : std::string(sweep::to_string(result.outcome));
     r.message = result.message;
     std::set<std::string> seen;
     for (const sweep::ScalarValue& v : result.scalars) {
