@@ -1,13 +1,15 @@
 // sweep import KIND FILE [-o OUT.json], and every model's own subcommands (e.g. nrmm-table).
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 
 #include "cli.hpp"
 #include "sweep/error.hpp"
 #include "sweep/input.hpp"
+#include "sweep/output_path.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep::cli {
+namespace fs = std::filesystem;
 
 void setup_import(CLI::App& app, Context& context) {
     struct Args {
@@ -28,14 +30,14 @@ void setup_import(CLI::App& app, Context& context) {
             for (const auto& importer : m->importers()) {
                 names.push_back(importer.name);
                 if (importer.name != args->kind) continue;
-                const json result = importer.read(args->file);
-                if (args->output.empty()) {
-                    std::cout << result.dump(2) << '\n';
-                } else {
-                    std::ofstream out(args->output);
-                    if (!out) throw FileInputError(args->output, "", "cannot write the JSON file");
-                    out << result.dump(2) << '\n';
+                fs::path out;
+                if (!args->output.empty()) {
+                    out = check_output_path(args->output, {{args->file, "the file being imported"}});
+                    remove_stale_temporaries(out);
                 }
+                const json result = importer.read(args->file);
+                if (out.empty()) std::cout << result.dump(2) << '\n';
+                else write_file_replacing(out, result.dump(2) + "\n");
                 return;
             }
         }
@@ -55,7 +57,15 @@ void setup_model_commands(CLI::App& app, Context& context) {
             auto run = command.run;
             cmd->callback([cmd, run, &context] {
                 CommandServices services;
-                services.load_results = [](const std::filesystem::path& path) { return read_table(path); };
+                services.load_results = [](const fs::path& path) { return read_table(path); };
+                services.check_output = [](const fs::path& out, const std::vector<fs::path>& inputs) {
+                    std::vector<CommandInput> named;
+                    for (const auto& input : inputs) named.push_back({input, "an input of this command"});
+                    const auto target = check_output_path(out, named);
+                    remove_stale_temporaries(target);
+                    return target;
+                };
+                services.write_output = [](const fs::path& out, const std::string& text) { write_file_replacing(out, text); };
                 context.exit_code = run(cmd->remaining(), services);
             });
         }

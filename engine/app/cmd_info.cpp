@@ -1,11 +1,11 @@
 // sweep info OUT.h5 [--failures]  and  sweep export OUT.h5 [--csv FILE] [--columns a,b,...]
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 
 #include "cli.hpp"
 #include "sweep/error.hpp"
 #include "sweep/journal.hpp"
+#include "sweep/output_path.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep::cli {
@@ -102,9 +102,11 @@ void setup_export(CLI::App& app, Context&) {
             export_csv(*path, std::cout, split(*columns));
             return;
         }
-        std::ofstream out(*csv);
-        if (!out) throw FileInputError(*csv, "", "cannot write the CSV file");
-        export_csv(*path, out, split(*columns));
+        const auto out = check_output_path(*csv, {{*path, "the results file being exported"}});
+        remove_stale_temporaries(out);
+        ReplacingFile file(out);
+        export_csv(*path, file.stream(), split(*columns));
+        file.commit();
     });
 }
 

@@ -1,12 +1,12 @@
 #include "layout.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <hdf5_hl.h>
 
+#include "sweep/output_path.hpp"
 #include "sweep/validate.hpp"
 
 namespace sweep::layout {
@@ -185,14 +185,7 @@ void write_tables(const h5::File& file, const Model& model, const RunPlan& plan,
     }
 }
 
-namespace {
-std::atomic<unsigned> temp_counter{0};
-}
-
-AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
-    temp_ = path_;
-    temp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
-}
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), temp_(temporary_path(path_)) {}
 
 AtomicFile::~AtomicFile() {
     if (!committed_) {

@@ -138,6 +138,12 @@ struct ResultsTable {
 
 struct CommandServices {
     std::function<ResultsTable(const std::filesystem::path& results_file)> load_results;
+    // Before any work: refuses an output that is one of `inputs`, a device, a FIFO, a socket, a
+    // directory or a symbolic link out of its folder (InputError); returns the path to write.
+    std::function<std::filesystem::path(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs)>
+        check_output;
+    // Writes a whole file under a temporary name and renames it over `out` (never truncates it).
+    std::function<void(const std::filesystem::path& out, const std::string& text)> write_output;
 };
 
 // A model-specific subcommand, e.g. `sweep nrmm-table OUT.h5 -o FILE`. `args` are the words after

@@ -64,17 +64,16 @@ int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& 
     app.add_option("-o,--output", output_file, "write the table here (default: standard output)");
     if (const auto code = parse(app, nrmm_table_usage, args, out, err)) return *code;
     if (!services.load_results) throw std::logic_error("nrmm-table: the CLI gave no load_results service");
+    std::filesystem::path target;
+    if (!output_file.empty()) {
+        if (!services.check_output || !services.write_output) throw std::logic_error("nrmm-table: the CLI gave no output services");
+        target = services.check_output(output_file, {results_file});  // before any work
+    }
 
     const ResultsTable results = services.load_results(results_file);
     const std::string text = format_nrmm_table(table_from_results(results, results_file));
-    if (output_file.empty()) {
-        out << text;
-        return exit_ok;
-    }
-    std::ofstream file(output_file, std::ios::binary | std::ios::trunc);
-    file << text;
-    file.close();
-    if (!file) throw OutputError(output_file + ": cannot write the table: " + std::strerror(errno));
+    if (target.empty()) out << text;
+    else services.write_output(target, text);
     return exit_ok;
 }
 

@@ -150,9 +150,22 @@ TEST(TableCli, NrmmTableToStdoutAndToAFile) {
 
     TempDir dir;
     const fs::path file = dir.path / "m151.tab";
+    // The output is checked (against the results file read) before the results are loaded, and
+    // written through the CLI's replacing writer.
+    std::vector<std::string> calls;
+    services.check_output = [&](const fs::path& o, const std::vector<fs::path>& inputs) {
+        calls.push_back("check " + o.string() + " against " + inputs.at(0).string() + (asked.empty() ? " first" : ""));
+        return o;
+    };
+    services.write_output = [&](const fs::path& o, const std::string& text) {
+        calls.push_back("write " + o.string());
+        std::ofstream(o, std::ios::binary) << text;
+    };
+    asked.clear();
     std::ostringstream out2, err2;
     EXPECT_EQ(run_nrmm_table({"m151.h5", "-o", file.string()}, services, out2, err2), 0);
     EXPECT_EQ(out2.str(), "");
+    EXPECT_EQ(calls, (std::vector<std::string>{"check " + file.string() + " against m151.h5 first", "write " + file.string()}));
     EXPECT_EQ(read(file), one_obstacle_table);
 
     // ... and interp reads it back at its only node.
