@@ -60,7 +60,9 @@ void scan(Part& part, const Study& study, const Model& model, std::map<std::stri
     if (h5::read_attr_string(file.id(), "format") != "sweep-results") throw InputError("", p + ": not a sweep results file");
     h5::Handle study_group = h5::open_group(file.id(), "study", p);
     const auto sha = h5::read_attr_string(study_group.id(), "sha256");
-    if (sha != study.sha256) {
+    // By run identity where both have one: a resumed journal's name or description may have changed.
+    const auto run_sha = h5::read_attr_string(study_group.id(), "run_sha256");
+    if (!run_sha.empty() && !study.run_sha256.empty() ? run_sha != study.run_sha256 : sha != study.sha256) {
         throw InputError("", p + ": comes from another study (sha256 " + sha.substr(0, 16) + "..., expected " + study.sha256.substr(0, 16) +
                                  "...)");
     }

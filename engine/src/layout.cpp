@@ -51,6 +51,7 @@ h5::Handle write_header(const h5::File& file, const Study& study, const Model& m
         h5::write_string_dataset(group.id(), "json", study.document.dump(2), file.path());
         h5::write_string_dataset(group.id(), "source", study.source_text, file.path());
         h5::write_attr(group.id(), "sha256", study.sha256);
+        if (!study.run_sha256.empty()) h5::write_attr(group.id(), "run_sha256", study.run_sha256);
         h5::write_attr(group.id(), "name", study.name);
         h5::write_attr(group.id(), "model", std::string(model.name()));
         h5::write_attr(group.id(), "model_version", std::string(model.version()));
@@ -60,6 +61,8 @@ h5::Handle write_header(const h5::File& file, const Study& study, const Model& m
     {
         h5::Handle group = h5::create_group(root, "provenance", file.path());
         write_attrs(group.id(), provenance);
+        // the files the runs read (path, size, sha256), as JSON text
+        if (!study.run_sha256.empty()) h5::write_attr(group.id(), "input_files", canonical_dump(study.input_files));
     }
     h5::Handle runs = h5::create_group(root, "runs", file.path());
     h5::write_attr(runs.id(), "rows", static_cast<std::int64_t>(rows));

@@ -22,6 +22,13 @@ Study study_from_results(const std::filesystem::path& results_file) {
     study.source_text = text("source");
     const auto sha = h5::read_attr_string(group.id(), "sha256");
     if (sha != study.sha256) throw OutputError(p + ": /study/json does not match its sha256 attribute (damaged file?)");
+    // the run identity as recorded: the input files it names need not be at hand any more
+    study.run_sha256 = h5::read_attr_string(group.id(), "run_sha256");
+    if (!study.run_sha256.empty() && h5::exists(file.id(), "provenance")) {
+        h5::Handle provenance = h5::open_group(file.id(), "provenance", p);
+        study.input_files = nlohmann::json::parse(h5::read_attr_string(provenance.id(), "input_files"), nullptr, false);
+        if (!study.input_files.is_array()) throw OutputError(p + ": /provenance input_files is not a JSON array (damaged file?)");
+    }
     return study;
 }
 

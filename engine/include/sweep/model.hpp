@@ -40,6 +40,12 @@ struct ParameterDecl {
     std::vector<std::string> choices;  // allowed values for strings (empty: any)
     bool minimum_exclusive = false;    // "> minimum" rather than ">= minimum"
     bool maximum_exclusive = false;
+    // A string naming a file the run reads: the engine hashes every such file of a study into its
+    // identity (a resume or merge refuses when one changed). Relative names are taken from the
+    // sibling key `file_base_dir` of the same object when the input has it, else from the working
+    // directory, as the model opens them.
+    bool is_file = false;
+    std::string file_base_dir;
 };
 
 // One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per

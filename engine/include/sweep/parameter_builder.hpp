@@ -48,6 +48,12 @@ public:
     }
     ParameterBuilder& one_of(std::vector<std::string> choices) { decl_.choices = std::move(choices); return *this; }
     ParameterBuilder& doc(std::string description) { decl_.description = std::move(description); return *this; }
+    // A file the run reads (see ParameterDecl::is_file); relative names from the sibling `base_dir_key`.
+    ParameterBuilder& input_file(std::string base_dir_key = "") {
+        decl_.is_file = true;
+        decl_.file_base_dir = std::move(base_dir_key);
+        return *this;
+    }
 
     const ParameterDecl& decl() const noexcept { return decl_; }
     operator ParameterDecl() const { return decl_; }  // NOLINT(google-explicit-constructor): reads as a declaration

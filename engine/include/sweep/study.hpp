@@ -24,6 +24,10 @@ struct Study {
     std::string source_text;      // the file as given, verbatim
     json document;                // the study with every $ref inlined
     std::string sha256;           // of the canonical (sorted-key, compact) dump of `document`
+    // The run identity (sweep/identity.hpp), set by bind_identity once the model is known: what a
+    // resume or a merge compares. Empty until then (and in files of older versions).
+    std::string run_sha256;
+    json input_files = json::array();  // [{path, size, sha256}] of the files the runs read
 
     std::string name;
     std::string model;

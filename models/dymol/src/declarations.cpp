@@ -101,6 +101,7 @@ std::vector<ParameterDecl> build_parameters() {
                     .doc("tire contact length averaged over (NTA = INT(L/DSPACE+1), made odd)"));
     p.push_back(object("profile.measured").doc("measured profile from a file, added to the generated ones; absent: none"));
     p.push_back(string("profile.measured.file")
+                    .input_file("base_dir")
                     .doc("CSV (distance_in,right_in,left_in) or HDF5 (/right_in, /left_in, attribute spacing_in); relative "
                          "paths are taken from profile.measured.base_dir, else from the working directory"));
     p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
