@@ -4,6 +4,9 @@
 
 #include "cli.hpp"
 #include "sweep/error.hpp"
+#include "sweep/identity.hpp"
+#include "sweep/output_lock.hpp"
+#include "sweep/output_path.hpp"
 #include "sweep/provenance.hpp"
 #include "sweep/results.hpp"
 #include "sweep/study_io.hpp"
@@ -11,6 +14,30 @@
 
 namespace sweep::cli {
 namespace fs = std::filesystem;
+
+namespace {
+
+// Every part must be of the first one's run identity: the model, the study's runs, the input files.
+void require_one_identity(const std::vector<fs::path>& parts) {
+    const RunIdentity first = stored_identity(parts.front());
+    const std::string remedy = "; cannot merge parts of different studies";
+    for (std::size_t k = 1; k < parts.size(); ++k) {
+        const auto d = identity_difference(first, stored_identity(parts[k]));
+        if (!d) continue;
+        const std::string part = parts[k].string(), other = parts.front().string();
+        switch (d->kind) {
+        case IdentityDifference::Kind::model:
+            throw FileInputError(part, "", "was written by another model than " + other + " (model " + d->detail + ")" + remedy);
+        case IdentityDifference::Kind::study:
+            throw FileInputError(part, "", "comes from another study than " + other + " (" + d->detail + ")" + remedy);
+        case IdentityDifference::Kind::input_file:
+            throw FileInputError(d->path, "", "the runs of " + other + " read this input file as " + describe_input(d->before) + ", those of " +
+                                                  part + " as " + describe_input(d->after) + "; cannot merge runs of different inputs");
+        }
+    }
+}
+
+}  // namespace
 
 void setup_merge(CLI::App& app, Context& context) {
     struct Args {
@@ -26,23 +53,29 @@ void setup_merge(CLI::App& app, Context& context) {
     cmd->add_flag("--force", args->force, "overwrite an existing output");
     cmd->add_flag("-q,--quiet", args->quiet, "no summary");
     cmd->callback([args, &context] {
-        if (fs::exists(args->out) && !args->force) {
-            throw FileInputError(args->out, "", "the output exists (pass --force to overwrite it)");
+        std::vector<fs::path> parts(args->parts.begin(), args->parts.end());
+        std::vector<CommandInput> inputs;
+        for (const auto& part : parts) inputs.push_back({part, "a part being merged"});
+        const fs::path out = check_output_path(args->out, inputs);
+        if (out.has_parent_path()) fs::create_directories(out.parent_path());
+        const OutputLock lock(out);  // before the output is looked at
+        remove_stale_temporaries(out);
+        if (fs::exists(out) && !args->force) {
+            throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
         }
-        Study study = study_from_results(args->parts.front());
+        require_one_identity(parts);
+        Study study = study_from_results(parts.front());
         const auto model = resolve_model(study, context.registry);
         const RunPlan plan = validate_study(study, *model, {.force = true});
         const Selection whole{plan.run_count(), 0, 1};
-        std::vector<fs::path> parts(args->parts.begin(), args->parts.end());
         json provenance = build_provenance();
         provenance["command_line"] = context.command_line;
         provenance["started_utc"] = utc_now_iso8601();
         provenance["merged_parts"] = static_cast<std::int64_t>(parts.size());
-        if (fs::path(args->out).has_parent_path()) fs::create_directories(fs::path(args->out).parent_path());
-        const auto report = assemble(parts, args->out, study, *model, plan, whole, provenance,
+        const auto report = assemble(parts, out, study, *model, plan, whole, provenance,
                                      {.allow_missing = false, .keep_part_provenance = true});
         if (!args->quiet) {
-            std::cerr << "sweep: merged " << parts.size() << " parts into " << args->out << ": " << report.rows << " runs\n";
+            std::cerr << "sweep: merged " << parts.size() << " parts into " << out.string() << ": " << report.rows << " runs\n";
         }
     });
 }

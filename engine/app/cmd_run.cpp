@@ -9,7 +9,10 @@
 #include "cli.hpp"
 #include "progress.hpp"
 #include "sweep/error.hpp"
+#include "sweep/identity.hpp"
 #include "sweep/journal.hpp"
+#include "sweep/output_lock.hpp"
+#include "sweep/output_path.hpp"
 #include "sweep/provenance.hpp"
 #include "sweep/results.hpp"
 #include "sweep/runner.hpp"
@@ -75,6 +78,51 @@ fs::path output_path(const RunArgs& args, const Study& study, const Selection& s
     return out;
 }
 
+// What the output must not overwrite: the study file, its $ref files, the files the runs read.
+std::vector<CommandInput> run_inputs(const Study& study) {
+    std::vector<CommandInput> inputs{{study.file, "the study file"}};
+    for (const auto& ref : study.refs) inputs.push_back({ref.file, "a $ref file of the study"});
+    for (const auto& file : study.input_files) inputs.push_back({file.value("path", std::string()), "an input file the runs read"});
+    return inputs;
+}
+
+// --resume of a complete file: nothing to do when it is of this run identity and shard (the exit
+// code says whether every run in it is ok); refused otherwise, naming what differs.
+int complete_already(const fs::path& out, const Study& study, const Model& model, const Selection& selection) {
+    const RunIdentity stored = stored_identity(out);
+    const std::string remedy = "; cannot resume: rerun with --force to start over";
+    if (const auto d = identity_difference(stored, bound_identity(study, model))) {
+        switch (d->kind) {
+        case IdentityDifference::Kind::model:
+            throw FileInputError(out.string(), "", "was written by model " + d->detail + ", this study runs model " +
+                                                       std::string(model.name()) + " " + std::string(model.version()) + remedy);
+        case IdentityDifference::Kind::study:
+            throw FileInputError(study.file.string(), "", "the study changed since " + out.string() + " was written (" + d->detail + ")" + remedy);
+        case IdentityDifference::Kind::input_file:
+            throw FileInputError(d->path, "", "the input file changed since " + out.string() + " was written (then " +
+                                                  describe_input(d->before) + "; now " + describe_input(d->after) + ")" + remedy);
+        }
+    }
+    if (stored.shard_index != selection.shard_index || stored.shard_count != selection.shard_count) {
+        throw FileInputError(out.string(), "", "holds shard " + std::to_string(stored.shard_index) + "/" + std::to_string(stored.shard_count) +
+                                                   ", not " + std::to_string(selection.shard_index) + "/" +
+                                                   std::to_string(selection.shard_count) + remedy);
+    }
+    const ResultsSummary s = read_summary(out);
+    std::cerr << "sweep: " << out.string() << ": complete already: nothing to resume (" << s.rows << " runs: " << s.ok << " ok, "
+              << s.failed << " failed, " << s.not_run << " not run)\n";
+    return s.failed > 0 || s.not_run > 0 ? Exit::some_failed : Exit::ok;
+}
+
+// An existing output: refused without --force, left as it is by --resume when complete (an exit
+// code then), else nothing (the journal decides: continue, start over or refuse).
+std::optional<int> settle_existing_output(const RunArgs& args, const fs::path& out, const Study& study, const Model& model,
+                                          const Selection& selection) {
+    if (!fs::exists(out) || args.force || (args.resume && fs::exists(Journal::folder_for(out)))) return std::nullopt;
+    if (!args.resume) throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
+    return complete_already(out, study, model, selection);
+}
+
 // Finished runs wait here until they are written as a journal batch: every 4096 runs, 64 MB of
 // series, or one second, whichever comes first.
 class BatchBuffer {
@@ -123,25 +171,23 @@ void run(const RunArgs& args, Context& context) {
     auto seconds_since = [](std::chrono::steady_clock::time_point t) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     };
-    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
+    Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
     const auto model = resolve_model(study, context.registry);
     const double load_s = seconds_since(started);
     const unsigned threads = args.threads < 0 ? 0u : static_cast<unsigned>(args.threads);
     const RunPlan plan = validate_study(study, *model, {.force = args.force, .threads = threads});
     const double validate_s = seconds_since(started) - load_s;
     const Selection selection = parse_shard(args.shard, plan.run_count());
-    const fs::path out = output_path(args, study, selection);
     if (args.resume && args.no_journal) throw InputError("--resume", "cannot resume without a journal (drop --no-journal)");
-    const bool journal_exists = fs::exists(Journal::folder_for(out));
-    if (fs::exists(out) && !args.force && !(args.resume && journal_exists)) {
-        if (args.resume) {
-            std::cerr << "sweep: " << out.string() << ": complete already: nothing to resume\n";
-            context.exit_code = Exit::ok;
-            return;
-        }
-        throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
-    }
+    bind_identity(study, run_identity(study, *model, plan));
+    const fs::path out = check_output_path(output_path(args, study, selection), run_inputs(study));
     if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    const OutputLock lock(out);  // before the output or its journal is looked at
+    remove_stale_temporaries(out);
+    if (const auto code = settle_existing_output(args, out, study, *model, selection)) {
+        context.exit_code = *code;
+        return;
+    }
 
     RunnerOptions options;
     options.threads = threads;
@@ -204,15 +250,18 @@ void run(const RunArgs& args, Context& context) {
         journal->remove();
     }
 
+    // runs that failed in an earlier session are failed still
+    const std::uint64_t failed_before = journal ? journal->done_failed() : 0;
+    const std::uint64_t failed = summary.failed + failed_before;
     if (!args.quiet) {
-        std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped << " ok, "
-                  << summary.failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
+        std::cerr << "sweep: " << study.name << ": " << selection.rows() << " runs: " << summary.ok + summary.skipped - failed_before << " ok, "
+                  << failed << " failed, " << report.not_run << " not run in " << summary.wall_s << " s on "
                   << summary.threads << " threads -> " << out.string() << " (loading " << load_s << " s, validation " << validate_s
                   << " s, writing the results file " << seconds_since(assembly_started) << " s; peak memory " << peak_memory_mib()
                   << " MiB)\n";
     }
     if (summary.interrupted) context.exit_code = Exit::interrupted;
-    else if (summary.failed > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;
+    else if (failed > 0 || report.not_run > 0) context.exit_code = Exit::some_failed;
     else context.exit_code = Exit::ok;
 }
 

@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fcntl.h>
 #include <fstream>
 #include <sstream>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include "h5.hpp"
 #include "layout.hpp"
 #include "sweep/error.hpp"
+#include "sweep/identity.hpp"
 
 namespace sweep {
 namespace fs = std::filesystem;
@@ -41,21 +40,6 @@ json read_json(const fs::path& path) {
     }
 }
 
-// A short account of how two studies differ, from their JSON patch.
-std::string differences(const json& before, const json& after) {
-    const json patch = json::diff(before, after);
-    std::string out;
-    std::size_t shown = 0;
-    for (const auto& op : patch) {
-        if (shown++ == 8) {
-            out += ", ...";
-            break;
-        }
-        out += (out.empty() ? "" : ", ") + op["op"].get<std::string>() + " " + op["path"].get<std::string>();
-    }
-    return out;
-}
-
 std::vector<fs::path> list(const fs::path& folder, const std::string& prefix, const std::string& suffix) {
     std::vector<fs::path> out;
     if (!fs::is_directory(folder)) return out;
@@ -81,71 +65,36 @@ Journal::Journal(const fs::path& out, const Study& study, const Model& model, co
                  Mode mode, bool force, const json& session_provenance)
     : folder_(folder_for(out)), study_(study), model_(model), plan_(plan), selection_(selection) {
     done_.assign(selection.rows(), false);
-    const json manifest = {{"format", "sweep-journal"},
-                           {"format_version", 1},
-                           {"study_sha256", study.sha256},
-                           {"model", std::string(model.name())},
-                           {"model_version", std::string(model.version())},
-                           {"run_count", plan.run_count()},
-                           {"shard_index", selection.shard_index},
-                           {"shard_count", selection.shard_count},
-                           {"output", out.string()},
-                           {"study", study.document}};
     const bool exists = fs::exists(folder_ / manifest_name);
     if (exists && mode == Mode::create && !force) {
         throw FileInputError(folder_.string(), "", "an interrupted run of this output left its journal here (pass --resume to continue it, or --force to start over)");
     }
     if (exists && mode == Mode::create) fs::remove_all(folder_);
     fs::create_directories(folder_);
-
-    lock_fd_ = ::open((folder_ / "lock").c_str(), O_RDWR | O_CREAT, 0644);
-    if (lock_fd_ < 0 || ::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-        if (lock_fd_ >= 0) ::close(lock_fd_);
-        lock_fd_ = -1;
-        throw FileInputError(folder_.string(), "", "another sweep process is working on this output right now");
-    }
+    std::error_code ignored;
+    fs::remove(folder_ / "lock", ignored);  // the journal's own lock of older versions: the output's lock is beside it now
 
     if (exists && mode == Mode::resume) {
-        const json old = read_json(folder_ / manifest_name);
-        if (old.value("study_sha256", "") != study.sha256) {
-            throw FileInputError(study.file.string(), "",
-                                 "the study changed since the interrupted run (" + differences(old.value("study", json::object()), study.document) +
-                                     "); cannot resume: rerun with --force to start over");
-        }
-        if (old.value("model_version", "") != model.version()) {
-            throw FileInputError(folder_.string(), "", "the journal was written by model " + std::string(model.name()) + " " +
-                                                            old.value("model_version", "?") + ", this is " + std::string(model.version()) +
-                                                            "; cannot resume: rerun with --force to start over");
-        }
-        if (old.value("shard_index", 0ull) != selection.shard_index || old.value("shard_count", 1ull) != selection.shard_count) {
-            throw FileInputError(folder_.string(), "", "the journal is of shard " + std::to_string(old.value("shard_index", 0ull)) + "/" +
-                                                            std::to_string(old.value("shard_count", 1ull)) + ", not " +
-                                                            std::to_string(selection.shard_index) + "/" + std::to_string(selection.shard_count));
-        }
+        check_resumable(read_json(folder_ / manifest_name));
         for (const auto& stale : list(folder_, "", "")) {  // a batch interrupted while being written
             if (stale.filename().string().find(".tmp-") != std::string::npos) fs::remove(stale);
         }
-        for (const auto& batch : batches()) {
-            h5::File file = h5::File::open_read(batch.string());
-            h5::Handle runs = h5::open_group(file.id(), "runs", batch.string());
-            h5::Handle ids_ds(H5Dopen2(runs.id(), "run_id", H5P_DEFAULT), H5Dclose, batch.string() + ": /runs/run_id");
-            h5::Handle hash_ds(H5Dopen2(runs.id(), "point_hash", H5P_DEFAULT), H5Dclose, batch.string() + ": /runs/point_hash");
-            const auto ids = h5::read_int64(ids_ds.id(), batch.string());
-            std::vector<std::uint64_t> hashes(ids.size());
-            h5::read_rows(hash_ds.id(), h5::Type::u64, 0, ids.size(), hashes.data(), batch.string());
-            for (std::size_t i = 0; i < ids.size(); ++i) {
-                const auto id = static_cast<std::uint64_t>(ids[i]);
-                if (id >= plan.run_count() || plan.point_hash(id) != hashes[i]) {
-                    throw FileInputError(batch.string(), "", "run_id " + std::to_string(id) + " does not match this study's run (point hash): the journal belongs to another study");
-                }
-                const auto row = selection.row(id);
-                if (!done_[row]) ++done_count_;
-                done_[row] = true;
-            }
-        }
+        read_batches();
         for (const auto& s : list(folder_, "session-", ".json")) sessions_.push_back(read_json(s));
         session_ = sessions_.size();
     } else {
+        const json manifest = {{"format", "sweep-journal"},
+                               {"format_version", 1},
+                               {"study_sha256", study.sha256},
+                               {"run_sha256", study.run_sha256},
+                               {"input_files", study.input_files},
+                               {"model", std::string(model.name())},
+                               {"model_version", std::string(model.version())},
+                               {"run_count", plan.run_count()},
+                               {"shard_index", selection.shard_index},
+                               {"shard_count", selection.shard_count},
+                               {"output", out.string()},
+                               {"study", study.document}};
         write_json_atomically(folder_ / manifest_name, manifest);
     }
     char name[32];
@@ -154,8 +103,58 @@ Journal::Journal(const fs::path& out, const Study& study, const Model& model, co
     sessions_.push_back(session_provenance);
 }
 
-Journal::~Journal() {
-    if (lock_fd_ >= 0) ::close(lock_fd_);
+// Only a journal of the same run identity (and shard) is continued; the message names what differs.
+void Journal::check_resumable(const json& old) const {
+    RunIdentity before;
+    before.study = run_deciding_part(old.value("study", json::object()));
+    before.model = old.value("model", std::string());
+    before.model_version = old.value("model_version", std::string());
+    before.inputs = input_files_from_json(old.value("input_files", json::array()));
+    const std::string remedy = "; cannot resume: rerun with --force to start over";
+    if (const auto d = identity_difference(before, bound_identity(study_, model_))) {
+        switch (d->kind) {
+        case IdentityDifference::Kind::model:
+            throw FileInputError(folder_.string(), "", "the journal was written by model " + d->detail + ", this study runs model " +
+                                                            std::string(model_.name()) + " " + std::string(model_.version()) + remedy);
+        case IdentityDifference::Kind::study:
+            throw FileInputError(study_.file.string(), "", "the study changed since the interrupted run (" + d->detail + ")" + remedy);
+        case IdentityDifference::Kind::input_file:
+            throw FileInputError(d->path, "", "the input file changed since the interrupted run (then " + describe_input(d->before) +
+                                                  "; now " + describe_input(d->after) + ")" + remedy);
+        }
+    }
+    if (old.value("shard_index", 0ull) != selection_.shard_index || old.value("shard_count", 1ull) != selection_.shard_count) {
+        throw FileInputError(folder_.string(), "", "the journal is of shard " + std::to_string(old.value("shard_index", 0ull)) + "/" +
+                                                        std::to_string(old.value("shard_count", 1ull)) + ", not " +
+                                                        std::to_string(selection_.shard_index) + "/" + std::to_string(selection_.shard_count));
+    }
+}
+
+// Marks the runs the batches hold as done (each checked against this study's point hash).
+void Journal::read_batches() {
+    for (const auto& batch : batches()) {
+        const std::string where = batch.string();
+        h5::File file = h5::File::open_read(where);
+        h5::Handle runs = h5::open_group(file.id(), "runs", where);
+        h5::Handle ids_ds(H5Dopen2(runs.id(), "run_id", H5P_DEFAULT), H5Dclose, where + ": /runs/run_id");
+        h5::Handle hash_ds(H5Dopen2(runs.id(), "point_hash", H5P_DEFAULT), H5Dclose, where + ": /runs/point_hash");
+        h5::Handle status_ds(H5Dopen2(runs.id(), "status", H5P_DEFAULT), H5Dclose, where + ": /runs/status");
+        const auto ids = h5::read_int64(ids_ds.id(), where);
+        const auto status = h5::read_int64(status_ds.id(), where);
+        std::vector<std::uint64_t> hashes(ids.size());
+        h5::read_rows(hash_ds.id(), h5::Type::u64, 0, ids.size(), hashes.data(), where);
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            const auto id = static_cast<std::uint64_t>(ids[i]);
+            if (id >= plan_.run_count() || plan_.point_hash(id) != hashes[i]) {
+                throw FileInputError(where, "", "run_id " + std::to_string(id) + " does not match this study's run (point hash): the journal belongs to another study");
+            }
+            const auto row = selection_.row(id);
+            if (done_[row]) continue;
+            done_[row] = true;
+            ++done_count_;
+            if (i < status.size() && status[i] == static_cast<std::int64_t>(RunStatus::failed)) ++done_failed_;
+        }
+    }
 }
 
 void Journal::write_batch(std::vector<RunRecord> records) {
@@ -169,13 +168,12 @@ void Journal::write_batch(std::vector<RunRecord> records) {
 std::vector<fs::path> Journal::batches() const { return list(folder_, "batch-", ".h5"); }
 
 void Journal::remove() {
-    // Rename first so the journal vanishes at once, then delete at leisure.
+    // Rename first so the journal vanishes at once, then delete at leisure (a kill in between
+    // leaves OUT.partial.done-PID, which the next writer of the output removes).
     fs::path doomed = folder_;
     doomed += ".done-" + std::to_string(::getpid());
     std::error_code ec;
     fs::rename(folder_, doomed, ec);
-    if (lock_fd_ >= 0) ::close(lock_fd_);
-    lock_fd_ = -1;
     fs::remove_all(ec ? folder_ : doomed, ec);
 }
 

@@ -3,10 +3,11 @@
 // a batch is either whole or absent); the final OUT.h5 is assembled from them at the end. kill -9
 // at any moment loses at most the runs not yet in a batch (at most about a second of work).
 //
-//   OUT.h5.partial/journal.json      the study (inlined), its sha256, the model version, the shard
+//   OUT.h5.partial/journal.json      the study (inlined), its sha256 and run identity (the input
+//                                    files' sha256 too), the model version, the shard
 //   OUT.h5.partial/session-N.json    provenance of each `sweep run` / `--resume` that worked on it
 //   OUT.h5.partial/batch-N-M.h5      results-format files holding some runs each
-//   OUT.h5.partial/lock              flock()ed while a process works on the journal
+// The caller holds the output's lock (sweep/output_lock.hpp) while a Journal exists.
 #pragma once
 
 #include <filesystem>
@@ -29,16 +30,17 @@ public:
     static std::filesystem::path folder_for(const std::filesystem::path& out);
 
     // create: refuses an existing journal unless `force` (then starts over). resume: continues the
-    // journal if there is one (refusing one of another study, naming what changed), else starts.
+    // journal if there is one (refusing one of another run identity, naming what changed: the
+    // model, the study's runs, an input file), else starts. The study must have its identity bound.
     Journal(const std::filesystem::path& out, const Study& study, const Model& model, const RunPlan& plan,
             const Selection& selection, Mode mode, bool force, const nlohmann::json& session_provenance);
-    ~Journal();
     Journal(const Journal&) = delete;
     Journal& operator=(const Journal&) = delete;
 
     const std::filesystem::path& folder() const noexcept { return folder_; }
     const std::vector<bool>& done() const noexcept { return done_; }  // per selection row
     std::uint64_t done_count() const noexcept { return done_count_; }
+    std::uint64_t done_failed() const noexcept { return done_failed_; }  // of done_count(), failed in earlier sessions
     std::size_t sessions() const noexcept { return sessions_.size(); }
     const nlohmann::json& session_provenance() const noexcept { return sessions_; }
 
@@ -47,6 +49,9 @@ public:
     void remove();  // after the final file is in place
 
 private:
+    void check_resumable(const nlohmann::json& old) const;
+    void read_batches();
+
     std::filesystem::path folder_;
     const Study& study_;
     const Model& model_;
@@ -54,10 +59,10 @@ private:
     Selection selection_;
     std::vector<bool> done_;
     std::uint64_t done_count_ = 0;
+    std::uint64_t done_failed_ = 0;
     nlohmann::json sessions_ = nlohmann::json::array();
     std::size_t session_ = 0;
     std::size_t next_batch_ = 0;
-    int lock_fd_ = -1;
 };
 
 // What `sweep info` says of a journal folder: the study and how many runs are durable.
