@@ -1,12 +1,12 @@
 #include "layout.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <hdf5_hl.h>
 
+#include "sweep/output_path.hpp"
 #include "sweep/validate.hpp"
 
 namespace sweep::layout {
@@ -51,6 +51,7 @@ h5::Handle write_header(const h5::File& file, const Study& study, const Model& m
         h5::write_string_dataset(group.id(), "json", study.document.dump(2), file.path());
         h5::write_string_dataset(group.id(), "source", study.source_text, file.path());
         h5::write_attr(group.id(), "sha256", study.sha256);
+        if (!study.run_sha256.empty()) h5::write_attr(group.id(), "run_sha256", study.run_sha256);
         h5::write_attr(group.id(), "name", study.name);
         h5::write_attr(group.id(), "model", std::string(model.name()));
         h5::write_attr(group.id(), "model_version", std::string(model.version()));
@@ -60,6 +61,8 @@ h5::Handle write_header(const h5::File& file, const Study& study, const Model& m
     {
         h5::Handle group = h5::create_group(root, "provenance", file.path());
         write_attrs(group.id(), provenance);
+        // the files the runs read (path, size, sha256), as JSON text
+        if (!study.run_sha256.empty()) h5::write_attr(group.id(), "input_files", canonical_dump(study.input_files));
     }
     h5::Handle runs = h5::create_group(root, "runs", file.path());
     h5::write_attr(runs.id(), "rows", static_cast<std::int64_t>(rows));
@@ -185,14 +188,7 @@ void write_tables(const h5::File& file, const Model& model, const RunPlan& plan,
     }
 }
 
-namespace {
-std::atomic<unsigned> temp_counter{0};
-}
-
-AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
-    temp_ = path_;
-    temp_ += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
-}
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), temp_(temporary_path(path_)) {}
 
 AtomicFile::~AtomicFile() {
     if (!committed_) {

@@ -48,7 +48,7 @@ def results_of(path):
 class Integrity(unittest.TestCase):
     def test_catalogue(self):
         scenarios = sorted(glob.glob(os.path.join(CATALOGUE, "*.json")))
-        self.assertGreaterEqual(len(scenarios), 17)
+        self.assertGreaterEqual(len(scenarios), 20)
         for scenario in scenarios:
             with self.subTest(scenario=os.path.basename(scenario)):
                 with open(scenario) as f:

@@ -46,6 +46,12 @@ struct ParameterDecl {
     std::optional<double> usual_minimum;
     std::optional<double> usual_maximum;
     std::string usual_hint;
+    // A string naming a file the run reads: the engine hashes every such file of a study into its
+    // identity (a resume or merge refuses when one changed). Relative names are taken from the
+    // sibling key `file_base_dir` of the same object when the input has it, else from the working
+    // directory, as the model opens them.
+    bool is_file = false;
+    std::string file_base_dir;
 };
 
 // One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per
@@ -166,6 +172,12 @@ struct ResultsTable {
 
 struct CommandServices {
     std::function<ResultsTable(const std::filesystem::path& results_file)> load_results;
+    // Before any work: refuses an output that is one of `inputs`, a device, a FIFO, a socket, a
+    // directory or a symbolic link out of its folder (InputError); returns the path to write.
+    std::function<std::filesystem::path(const std::filesystem::path& out, const std::vector<std::filesystem::path>& inputs)>
+        check_output;
+    // Writes a whole file under a temporary name and renames it over `out` (never truncates it).
+    std::function<void(const std::filesystem::path& out, const std::string& text)> write_output;
 };
 
 // A model-specific subcommand, e.g. `sweep nrmm-table OUT.h5 -o FILE`. `args` are the words after
