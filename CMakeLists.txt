@@ -39,17 +39,20 @@ if(SWEEP_SANITIZE)
   add_link_options(-fsanitize=${SWEEP_SANITIZE})
 endif()
 
+include(cmake/sweep_helpers.cmake)
+
 add_subdirectory(engine)
 
-# Each model is a library under models/<name>/ that only sees the model interface (sweep_model_api).
+# Each model is a library under models/<name>/ (sweep_add_model) that only sees the model interface
+# (sweep_model_api). A model listed but missing is an error, not a smaller build.
 set(SWEEP_MODELS "train;dymol;obstacle" CACHE STRING "Models to build (a subset speeds up work on one model)")
-set(SWEEP_PRESENT_MODELS "")
 foreach(model IN LISTS SWEEP_MODELS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)
-    add_subdirectory(models/${model})
-    list(APPEND SWEEP_PRESENT_MODELS ${model})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)
+    message(FATAL_ERROR "SWEEP_MODELS names \"${model}\" but models/${model}/CMakeLists.txt does not exist")
   endif()
+  add_subdirectory(models/${model})
 endforeach()
+set(SWEEP_PRESENT_MODELS ${SWEEP_MODELS})
 add_subdirectory(models)
 add_subdirectory(engine/app)
 

@@ -5,16 +5,13 @@ find_package(benchmark QUIET)
 # Python is Debian's interpreter: it has h5py, pandas and matplotlib.
 set(SWEEP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with h5py and pandas")
 
+# Every folder is part of the build: a missing one is an error, never a silently smaller suite.
 foreach(dir support unit cli e2e fuzz golden)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
-foreach(model IN LISTS SWEEP_PRESENT_MODELS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)
-    add_subdirectory(models/${model})
-  endif()
+foreach(model IN LISTS SWEEP_PRESENT_MODELS)  # each model built has its tests
+  add_subdirectory(models/${model})
 endforeach()
-if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(benchmark_FOUND)  # Google Benchmark is optional: benchmarks are built, not run by ctest
   add_subdirectory(bench)
 endif()

@@ -2,29 +2,22 @@
 set(dymol_test_data "${PROJECT_SOURCE_DIR}/tests/data")
 
 # Profiles, profile files, input errors, the deck importer, failed runs.
-add_executable(dymol_unit_tests
-  profile_test.cpp
-  profile_file_test.cpp
-  input_test.cpp
-  card_deck_test.cpp
-  failure_test.cpp)
-target_link_libraries(dymol_unit_tests PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings HDF5::HDF5)
-target_compile_definitions(dymol_unit_tests PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}")
-gtest_discover_tests(dymol_unit_tests PROPERTIES LABELS "unit")
+sweep_add_test(dymol_unit_tests LABEL unit
+  SOURCES profile_test.cpp profile_file_test.cpp input_test.cpp card_deck_test.cpp failure_test.cpp
+  LINK sweep_model_dymol HDF5::HDF5
+  DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}")
 
 # The reference cases and the analytic checks (flat, step, eigenvalue).
-add_executable(dymol_validation_tests
-  reference_cases_test.cpp
-  sanity_test.cpp)
-target_link_libraries(dymol_validation_tests PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings Eigen3::Eigen)
-target_compile_definitions(dymol_validation_tests PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}")
-gtest_discover_tests(dymol_validation_tests PROPERTIES LABELS "validation")
+sweep_add_test(dymol_validation_tests LABEL validation
+  SOURCES reference_cases_test.cpp sanity_test.cpp
+  LINK sweep_model_dymol Eigen3::Eigen
+  DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}")
 
 # Every run of every example study configs/dymol-*.json.
-add_executable(dymol_configs_test configs_test.cpp)
-target_link_libraries(dymol_configs_test PRIVATE sweep_model_dymol GTest::gtest_main sweep_warnings)
-target_compile_definitions(dymol_configs_test PRIVATE SWEEP_TEST_DATA_DIR="${dymol_test_data}" SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(dymol_configs_test PROPERTIES LABELS "models")
+sweep_add_test(dymol_configs_test LABEL models
+  SOURCES configs_test.cpp
+  LINK sweep_model_dymol
+  DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}" SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Every public header compiles on its own (HighFive's rule): one translation unit per header.
 file(GLOB dymol_public_headers RELATIVE "${PROJECT_SOURCE_DIR}/models/dymol/include"
