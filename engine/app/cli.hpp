@@ -9,12 +9,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sweep/error.hpp"
 #include "sweep/registry.hpp"
 #include "sweep/validate.hpp"
 
 namespace sweep::cli {
 
-enum Exit : int { ok = 0, some_failed = 1, bad_input = 2, interrupted = 3 };
+// The exit codes, as sweep::ExitCode names them (README, "Exit codes").
+enum Exit : int {
+    ok = exit_ok,
+    some_failed = exit_some_failed,
+    bad_input = exit_bad_input,
+    interrupted = exit_interrupted,
+    internal = exit_internal,
+};
 
 struct Context {
     const Registry& registry;
@@ -37,6 +45,10 @@ void setup_model_commands(CLI::App& app, Context& context);
 // The validator's warnings on stderr ("sweep: FILE: POINTER: warning: ..."), whatever --quiet says;
 // with `strict` the first one is thrown as an error instead (exit 2).
 void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict);
+
+// Prints what `e` says on `err` and returns its exit code: sweep::Error carries its own, a file
+// system or stream failure is bad input (2), anything else an internal error (4).
+int report_failure(const std::exception& e, std::ostream& err);
 
 // Entry point shared by the `sweep` binary and the test binary (which adds test models).
 int sweep_main(int argc, char** argv, const Registry& registry);

@@ -1,13 +1,26 @@
+#include <filesystem>
 #include <iostream>
+#include <new>
 
 #include <malloc.h>
 
 #include "cli.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
+#include "sweep/provenance.hpp"
 #include "sweep/validate.hpp"
 
 namespace sweep::cli {
+namespace {
+
+// --help and --version print and exit 0; a wrong option is bad input.
+int parse_error_exit(const CLI::App& app, const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    std::cerr << "sweep: " << printable(e.what()) << " (see sweep --help)\n";
+    return Exit::bad_input;
+}
+
+}  // namespace
 
 void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict) {
     if (strict && !warnings.empty()) {
@@ -17,6 +30,28 @@ void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict
     for (const auto& w : warnings) {
         std::cerr << "sweep: " << printable(w.file) << ": " << printable(w.pointer) << ": warning: " << printable(w.message) << '\n';
     }
+}
+
+// The one place an error becomes an exit code. sweep's own errors carry theirs; a file system or
+// stream failure is the user's to fix (a missing folder, a full disk, no permission); running out of
+// memory ends with the internal code but its own message; anything else (std::logic_error, a JSON
+// type error validation let through) is a bug, reported with the version to quote.
+int report_failure(const std::exception& e, std::ostream& err) {
+    if (const auto* error = dynamic_cast<const Error*>(&e)) {
+        err << "sweep: " << printable(e.what()) << '\n';
+        return error->exit_code();
+    }
+    if (dynamic_cast<const std::filesystem::filesystem_error*>(&e) || dynamic_cast<const std::ios_base::failure*>(&e)) {
+        err << "sweep: " << printable(e.what()) << '\n';
+        return Exit::bad_input;
+    }
+    if (dynamic_cast<const std::bad_alloc*>(&e)) {
+        err << "sweep: out of memory (fewer threads with -j, or a study split with --shard, need less)\n";
+        return Exit::internal;
+    }
+    err << "sweep: internal error: " << printable(e.what()) << " (sweep " << build::version()
+              << "; please report this with the command line and the study file)\n";
+    return Exit::internal;
 }
 
 int sweep_main(int argc, char** argv, const Registry& registry) {
@@ -45,25 +80,10 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
 
     try {
         app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << " (see sweep --help)\n";
-        return Exit::bad_input;
-    } catch (const FileInputError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
-        return Exit::bad_input;
-    } catch (const InputError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
-        return Exit::bad_input;
-    } catch (const OutputError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
-        return Exit::bad_input;
+        return parse_error_exit(app, e);
     } catch (const std::exception& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
-        return Exit::bad_input;
+        return report_failure(e, std::cerr);
     }
     return context.exit_code;
 }

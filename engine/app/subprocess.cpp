@@ -3,6 +3,8 @@
 // both pipes with poll() so neither can fill up and block the child.
 #include "subprocess.hpp"
 
+#include "sweep/error.hpp"
+
 #include <array>
 #include <cerrno>
 #include <csignal>
@@ -44,7 +46,7 @@ struct Pipe {
 
 Pipe make_pipe() {
     std::array<int, 2> fds{};
-    if (::pipe2(fds.data(), O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    if (::pipe2(fds.data(), O_CLOEXEC) != 0) throw Error(std::string("cannot create a pipe: ") + std::strerror(errno), exit_bad_input);
     return Pipe{Fd(fds[0]), Fd(fds[1])};
 }
 
@@ -90,7 +92,7 @@ void drain(Fd& out_fd, Fd& err_fd, Captured& result) {
     while (open > 0) {
         if (::poll(fds.data(), fds.size(), -1) < 0) {
             if (errno == EINTR) continue;
-            throw std::runtime_error(std::string("cannot read a child's output: ") + std::strerror(errno));
+            throw Error(std::string("cannot read a child's output: ") + std::strerror(errno), exit_bad_input);
         }
         for (std::size_t i = 0; i < fds.size(); ++i) {
             if (fds[i].fd < 0 || fds[i].revents == 0) continue;
@@ -108,7 +110,7 @@ void drain(Fd& out_fd, Fd& err_fd, Captured& result) {
 int wait_for(pid_t pid) {
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) throw std::runtime_error(std::string("cannot wait for a child: ") + std::strerror(errno));
+        if (errno != EINTR) throw Error(std::string("cannot wait for a child: ") + std::strerror(errno), exit_bad_input);
     }
     if (WIFEXITED(status)) return WEXITSTATUS(status);
     return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 128;

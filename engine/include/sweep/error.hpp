@@ -1,4 +1,5 @@
-// Errors that carry where they happened, so the CLI can print
+// Errors that carry where they happened and the exit code they end the process with, so the CLI
+// has one catch and prints
 //   sweep: FILE: /json/pointer: what is wrong (expected ...)
 #pragma once
 
@@ -7,13 +8,32 @@
 
 namespace sweep {
 
+// The exit codes of the `sweep` command (README, "Exit codes").
+enum ExitCode : int {
+    exit_ok = 0,
+    exit_some_failed = 1,  // some runs failed, were flagged or did not run
+    exit_bad_input = 2,    // a study, a model input, an option or an output the user can fix
+    exit_interrupted = 3,  // Ctrl-C or SIGTERM: the journal keeps what finished
+    exit_internal = 4,     // a bug in sweep: the message asks for a report
+};
+
+// Every error sweep throws on purpose: a message for the user and the exit code it ends with.
+class Error : public std::runtime_error {
+public:
+    Error(const std::string& what, ExitCode code) : std::runtime_error(what), code_(code) {}
+    ExitCode exit_code() const noexcept { return code_; }
+
+private:
+    ExitCode code_;
+};
+
 // Bad user input: a study, a model input or a legacy deck. `pointer` is an RFC 6901 JSON pointer
 // relative to the document being read (a model throws pointers relative to its own input; the engine
 // rebases them onto the study file), or "line N" for card-image decks.
-class InputError : public std::runtime_error {
+class InputError : public Error {
 public:
     InputError(std::string pointer, std::string message)
-        : std::runtime_error(pointer.empty() ? message : pointer + ": " + message),
+        : Error(pointer.empty() ? message : pointer + ": " + message, exit_bad_input),
           pointer_(std::move(pointer)), message_(std::move(message)) {}
     const std::string& pointer() const noexcept { return pointer_; }
     const std::string& message() const noexcept { return message_; }
@@ -23,11 +43,12 @@ private:
     std::string message_;
 };
 
-// An InputError tied to a file: what() is "FILE: /pointer: message".
-class FileInputError : public std::runtime_error {
+// Bad input tied to a file: what() is "FILE: /pointer: message". Not an InputError: a catch of
+// InputError rebases pointers, which a FileInputError has already placed in its file.
+class FileInputError : public Error {
 public:
     FileInputError(std::string file, std::string pointer, std::string message)
-        : std::runtime_error(file + ": " + (pointer.empty() ? message : pointer + ": " + message)),
+        : Error(file + ": " + (pointer.empty() ? message : pointer + ": " + message), exit_bad_input),
           file_(std::move(file)), pointer_(std::move(pointer)), message_(std::move(message)) {}
     const std::string& file() const noexcept { return file_; }
     const std::string& pointer() const noexcept { return pointer_; }
@@ -39,10 +60,17 @@ private:
     std::string message_;
 };
 
-// Failure writing or reading a results file; names the file and the HDF5 object.
-class OutputError : public std::runtime_error {
+// Failure writing or reading a results file; names the file and the HDF5 object (exit 2: a full
+// disk, a read-only folder or a damaged file is the user's to fix).
+class OutputError : public Error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit OutputError(const std::string& what) : Error(what, exit_bad_input) {}
+};
+
+// A broken invariant inside sweep: not the user's input. The message says so and asks for a report.
+class InternalError : public Error {
+public:
+    explicit InternalError(const std::string& what) : Error(what, exit_internal) {}
 };
 
 }  // namespace sweep
