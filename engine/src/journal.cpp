@@ -61,9 +61,12 @@ fs::path Journal::folder_for(const fs::path& out) {
     return folder;
 }
 
-Journal::Journal(const fs::path& out, const Study& study, const Model& model, const RunPlan& plan, const Selection& selection,
-                 Mode mode, bool force, const json& session_provenance)
-    : folder_(folder_for(out)), study_(study), model_(model), plan_(plan), selection_(selection) {
+Journal::Journal(const fs::path& out, const StudyContext& context, Mode mode, bool force, const json& session_provenance)
+    : folder_(folder_for(out)), study_(context.study), model_(context.model), plan_(context.plan), selection_(context.selection) {
+    const Study& study = study_;
+    const Model& model = model_;
+    const RunPlan& plan = plan_;
+    const Selection& selection = selection_;
     done_.assign(selection.rows(), false);
     const bool exists = fs::exists(folder_ / manifest_name);
     if (exists && mode == Mode::create && !force) {
@@ -163,7 +166,7 @@ void Journal::write_batch(std::vector<RunRecord> records) {
     char name[48];
     std::snprintf(name, sizeof name, "batch-%03zu-%06zu.h5", session_, next_batch_++);
     json provenance = {{"journal_session", static_cast<std::int64_t>(session_)}};
-    write_part(folder_ / name, study_, model_, plan_, selection_, std::move(records), provenance, false);
+    write_part(folder_ / name, {study_, model_, plan_, selection_}, std::move(records), provenance, false);
 }
 
 std::vector<fs::path> Journal::batches() const { return list(folder_, "batch-", ".h5"); }

@@ -98,30 +98,61 @@ void write_column(hid_t runs, const columns::Spec& spec, const std::vector<RunRe
     }
 }
 
+// Every run of the selection, in run_id order: the ones not in `records` as not run rows.
+std::vector<RunRecord> with_not_run_rows(std::vector<RunRecord> records, const Selection& selection, const RunPlan& plan) {
+    std::vector<RunRecord> all;
+    all.reserve(selection.rows());
+    std::size_t next = 0;
+    for (std::uint64_t row = 0; row < selection.rows(); ++row) {
+        const std::uint64_t id = selection.run_id(row);
+        if (next < records.size() && records[next].run_id == id) {
+            all.push_back(std::move(records[next++]));
+            continue;
+        }
+        RunRecord missing;
+        missing.run_id = id;
+        missing.point_hash = plan.point_hash(id);
+        missing.status = RunStatus::not_run;
+        missing.wall_s = std::numeric_limits<double>::quiet_NaN();
+        all.push_back(std::move(missing));
+    }
+    return all;
+}
+
+// /series/<name>/values and offsets: each run's samples end to end, in row order.
+void write_series(const h5::File& file, const Model& model, const std::vector<RunRecord>& records) {
+    h5::Handle group = h5::create_group(file.id(), "series", file.path());
+    for (std::uint32_t s = 0; s < model.series().size(); ++s) {
+        const auto& decl = model.series()[s];
+        h5::Handle one = h5::create_group(group.id(), decl.name, file.path());
+        h5::write_attr(one.id(), "units", decl.unit);
+        h5::write_attr(one.id(), "description", decl.description);
+        std::vector<double> data;
+        std::vector<std::uint64_t> offsets{0};
+        for (const auto& r : records) {
+            for (const auto& sv : r.result.series) {
+                if (sv.series == s) data.insert(data.end(), sv.values.begin(), sv.values.end());
+            }
+            offsets.push_back(data.size());
+        }
+        h5::Handle v = h5::create_column(one.id(), "values", h5::Type::f64, data.size(), 65536, file.path());
+        h5::write_attr(v.id(), "units", decl.unit);
+        h5::write_rows(v.id(), h5::Type::f64, 0, data.size(), data.data(), file.path() + ": series values");
+        h5::Handle o = h5::create_column(one.id(), "offsets", h5::Type::u64, offsets.size(), 65536, file.path());
+        h5::write_rows(o.id(), h5::Type::u64, 0, offsets.size(), offsets.data(), file.path() + ": series offsets");
+    }
+}
+
 }  // namespace
 
-void write_part(const fs::path& path, const Study& study, const Model& model, const RunPlan& plan, const Selection& selection,
-                std::vector<RunRecord> records, const json& provenance, bool fill_selection) {
+void write_part(const fs::path& path, const StudyContext& context, std::vector<RunRecord> records, const json& provenance,
+                bool fill_selection) {
+    const Study& study = context.study;
+    const Model& model = context.model;
+    const RunPlan& plan = context.plan;
+    const Selection& selection = context.selection;
     std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) { return a.run_id < b.run_id; });
-    if (fill_selection) {
-        std::vector<RunRecord> all;
-        all.reserve(selection.rows());
-        std::size_t next = 0;
-        for (std::uint64_t row = 0; row < selection.rows(); ++row) {
-            const std::uint64_t id = selection.run_id(row);
-            if (next < records.size() && records[next].run_id == id) {
-                all.push_back(std::move(records[next++]));
-                continue;
-            }
-            RunRecord missing;
-            missing.run_id = id;
-            missing.point_hash = plan.point_hash(id);
-            missing.status = RunStatus::not_run;
-            missing.wall_s = std::numeric_limits<double>::quiet_NaN();
-            all.push_back(std::move(missing));
-        }
-        records = std::move(all);
-    }
+    if (fill_selection) records = with_not_run_rows(std::move(records), selection, plan);
     std::vector<std::uint64_t> ids;
     ids.reserve(records.size());
     for (const auto& r : records) ids.push_back(r.run_id);
@@ -163,28 +194,7 @@ void write_part(const fs::path& path, const Study& study, const Model& model, co
             write_column(runs.id(), spec, records, ids, plan, out, file.path(), fill_selection);
         }
         layout::write_failures(file, std::move(failures));
-        if (study.want_series && !model.series().empty()) {
-            h5::Handle group = h5::create_group(file.id(), "series", file.path());
-            for (std::uint32_t s = 0; s < model.series().size(); ++s) {
-                const auto& decl = model.series()[s];
-                h5::Handle one = h5::create_group(group.id(), decl.name, file.path());
-                h5::write_attr(one.id(), "units", decl.unit);
-                h5::write_attr(one.id(), "description", decl.description);
-                std::vector<double> data;
-                std::vector<std::uint64_t> offsets{0};
-                for (const auto& r : records) {
-                    for (const auto& sv : r.result.series) {
-                        if (sv.series == s) data.insert(data.end(), sv.values.begin(), sv.values.end());
-                    }
-                    offsets.push_back(data.size());
-                }
-                h5::Handle v = h5::create_column(one.id(), "values", h5::Type::f64, data.size(), 65536, file.path());
-                h5::write_attr(v.id(), "units", decl.unit);
-                h5::write_rows(v.id(), h5::Type::f64, 0, data.size(), data.data(), file.path() + ": series values");
-                h5::Handle o = h5::create_column(one.id(), "offsets", h5::Type::u64, offsets.size(), 65536, file.path());
-                h5::write_rows(o.id(), h5::Type::u64, 0, offsets.size(), offsets.data(), file.path() + ": series offsets");
-            }
-        }
+        if (study.want_series && !model.series().empty()) write_series(file, model, records);
         runs.close();
         if (fill_selection) layout::write_tables(file, model, plan, selection);
         file.close();

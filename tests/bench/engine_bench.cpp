@@ -73,7 +73,7 @@ void BM_StudyPerRun(benchmark::State& state) {
         options.selection = {plan.run_count(), 0, 1};
         options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
         benchmark::DoNotOptimize(sweep::run_study(study, model, plan, options));
-        sweep::write_part(out, study, model, plan, options.selection, std::move(records), {}, true);
+        sweep::write_part(out, {study, model, plan, options.selection}, std::move(records), {}, true);
     }
     fs::remove(out);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(plan.run_count()));

@@ -52,7 +52,7 @@ TEST(Runner, StudyCompletesAroundFailures) {
     options.selection = {plan.run_count(), 0, 1};
     options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
     const auto summary = sweep::run_study(study, *model, plan, options);
-    sweep::write_part(out, study, *model, plan, options.selection, std::move(records), {}, true);
+    sweep::write_part(out, {study, *model, plan, options.selection}, std::move(records), {}, true);
     EXPECT_EQ(summary.failed, 6u);  // k = 700, 800 for each of 3 masses
     EXPECT_EQ(summary.ok, 18u);
     EXPECT_EQ(summary.not_run, 0u);
@@ -97,7 +97,7 @@ TEST(Runner, FlaggedRunsAreCountedApart) {
     EXPECT_EQ(summary.flagged, 2u);
     EXPECT_EQ(summary.failed, 0u);
     const fs::path out = fs::temp_directory_path() / ("sweep-flagged-" + std::to_string(::getpid()) + ".h5");
-    sweep::write_part(out, study, *model, plan, options.selection, std::move(records), {}, true);
+    sweep::write_part(out, {study, *model, plan, options.selection}, std::move(records), {}, true);
     const auto table = sweep::read_table(out);
     EXPECT_EQ(table.status, (std::vector<int>{0, 3, 0, 3}));
     EXPECT_EQ(table.failure_code[1], "non_finite_output");

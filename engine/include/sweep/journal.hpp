@@ -32,8 +32,8 @@ public:
     // create: refuses an existing journal unless `force` (then starts over). resume: continues the
     // journal if there is one (refusing one of another run identity, naming what changed: the
     // model, the study's runs, an input file), else starts. The study must have its identity bound.
-    Journal(const std::filesystem::path& out, const Study& study, const Model& model, const RunPlan& plan,
-            const Selection& selection, Mode mode, bool force, const nlohmann::json& session_provenance);
+    Journal(const std::filesystem::path& out, const StudyContext& context, Mode mode, bool force,
+            const nlohmann::json& session_provenance);
     Journal(const Journal&) = delete;
     Journal& operator=(const Journal&) = delete;
 

@@ -1,4 +1,4 @@
-// Results files (design.md §3): writing parts, assembling them into complete files, and reading
+// Results files (README, "Results file layout"): writing parts, assembling them into complete files, and reading
 // them back for `info`, `export`, `merge` and model commands. One thread at a time uses HDF5.
 #pragma once
 
@@ -44,6 +44,15 @@ struct Selection {
     bool whole() const { return shard_count == 1; }
 };
 
+// One study as this process runs it: the study, its model, the validated plan and the selection of
+// its runs. What the journal, the part writer and the run pipeline share.
+struct StudyContext {
+    const Study& study;
+    const Model& model;
+    const RunPlan& plan;
+    Selection selection;
+};
+
 struct RunRecord {
     std::uint64_t run_id = 0;
     std::uint64_t point_hash = 0;
@@ -55,9 +64,8 @@ struct RunRecord {
 // Writes finished runs as one results file, atomically (temporary name, fsync, rename). With
 // `fill_selection`, every run of the selection gets a row (absent ones as not run) and the file is
 // complete; without, it is a journal batch holding just these runs.
-void write_part(const std::filesystem::path& path, const Study& study, const Model& model, const RunPlan& plan,
-                const Selection& selection, std::vector<RunRecord> records, const nlohmann::json& provenance,
-                bool fill_selection);
+void write_part(const std::filesystem::path& path, const StudyContext& context, std::vector<RunRecord> records,
+                const nlohmann::json& provenance, bool fill_selection);
 
 struct AssembleOptions {
     bool allow_missing = false;         // runs in no part become "not run" rows instead of an error
