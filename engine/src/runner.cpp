@@ -130,6 +130,68 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
     return record;
 }
 
+// The per-run time budget: the command's, else the study's, else the model's default. A positive
+// budget is at least one clock tick (1e-10 s would round to zero, which means no budget), and one
+// past ~30 years is none (the cast would overflow).
+clock::duration run_budget(const Study& study, const Model& model, const RunnerOptions& options) {
+    const double budget = options.time_budget_s.value_or(study.time_budget_s.value_or(model.default_time_budget_s()));
+    auto budget_duration = budget > 1e9 ? clock::duration::zero()
+                                        : std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(budget));
+    if (budget > 0 && budget <= 1e9 && budget_duration.count() == 0) budget_duration = clock::duration(1);
+    return budget_duration;
+}
+
+// The calling thread's side: takes finished runs off the queue until the end marker, hands them to
+// the sink, counts them and reports progress; ticks the sink's clock. An exception of the sink
+// stops the workers and is returned (the queue is drained so that no worker blocks).
+std::exception_ptr receive_runs(BoundedQueue& queue, const RunnerOptions& options, clock::time_point start, Progress& progress,
+                                std::atomic<bool>& stop) {
+    std::exception_ptr writer_error;
+    auto last_tick = clock::now();
+    const auto tick_interval = std::chrono::duration<double>(options.tick_interval_s);
+    std::deque<RunRecord> batch;
+    bool ended = false;
+    while (!ended) {
+        queue.pop_all_for(batch, tick_interval);
+        if (!writer_error && options.tick && clock::now() - last_tick >= tick_interval) {
+            try {
+                options.tick();
+            } catch (...) {
+                writer_error = std::current_exception();
+                stop = true;
+            }
+            last_tick = clock::now();
+        }
+        for (RunRecord& record : batch) {
+            if (record.run_id == std::numeric_limits<std::uint64_t>::max()) {
+                ended = true;
+                break;
+            }
+            if (writer_error) continue;  // drain so the workers never block
+            try {
+                const bool failed = record.status == RunStatus::failed;
+                const bool flagged = record.status == RunStatus::flagged;
+                if (options.sink) options.sink(std::move(record));
+                ++progress.done;
+                if (flagged) ++progress.flagged;
+                if (failed) {
+                    ++progress.failed;
+                    if (options.fail_fast) stop = true;
+                }
+                if (options.on_progress) {
+                    progress.elapsed_s = seconds_since(start);
+                    options.on_progress(progress);
+                }
+            } catch (...) {
+                writer_error = std::current_exception();
+                stop = true;
+            }
+        }
+        batch.clear();
+    }
+    return writer_error;
+}
+
 }  // namespace
 
 RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run_id, const RunContext& context) {
@@ -143,12 +205,7 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
     const auto start = clock::now();
     const Selection selection = options.selection;
     const std::uint64_t rows = selection.rows();
-    const double budget = options.time_budget_s.value_or(study.time_budget_s.value_or(model.default_time_budget_s()));
-    // A positive budget is at least one clock tick (1e-10 s would round to zero, which means no
-    // budget), and one past ~30 years is none (the cast would overflow).
-    auto budget_duration = budget > 1e9 ? clock::duration::zero()
-                                        : std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(budget));
-    if (budget > 0 && budget <= 1e9 && budget_duration.count() == 0) budget_duration = clock::duration(1);
+    const clock::duration budget_duration = run_budget(study, model, options);
 
     std::atomic<std::uint64_t> next_row{0};
     std::atomic<bool> stop{false};
@@ -196,51 +253,9 @@ RunnerSummary run_study(const Study& study, const Model& model, const RunPlan& p
         queue.push(std::move(end), true);
     });
 
-    std::exception_ptr writer_error;
     Progress progress;
     progress.total = rows - skipped;
-    auto last_tick = clock::now();
-    const auto tick_interval = std::chrono::duration<double>(options.tick_interval_s);
-    std::deque<RunRecord> batch;
-    bool ended = false;
-    while (!ended) {
-        queue.pop_all_for(batch, tick_interval);
-        if (!writer_error && options.tick && clock::now() - last_tick >= tick_interval) {
-            try {
-                options.tick();
-            } catch (...) {
-                writer_error = std::current_exception();
-                stop = true;
-            }
-            last_tick = clock::now();
-        }
-        for (RunRecord& record : batch) {
-            if (record.run_id == std::numeric_limits<std::uint64_t>::max()) {
-                ended = true;
-                break;
-            }
-            if (writer_error) continue;  // drain so the workers never block
-            try {
-                const bool failed = record.status == RunStatus::failed;
-                const bool flagged = record.status == RunStatus::flagged;
-                if (options.sink) options.sink(std::move(record));
-                ++progress.done;
-                if (flagged) ++progress.flagged;
-                if (failed) {
-                    ++progress.failed;
-                    if (options.fail_fast) stop = true;
-                }
-                if (options.on_progress) {
-                    progress.elapsed_s = seconds_since(start);
-                    options.on_progress(progress);
-                }
-            } catch (...) {
-                writer_error = std::current_exception();
-                stop = true;
-            }
-        }
-        batch.clear();
-    }
+    const std::exception_ptr writer_error = receive_runs(queue, options, start, progress, stop);
     launcher.join();
     if (writer_error) std::rethrow_exception(writer_error);
     if (worker_error) std::rethrow_exception(worker_error);

@@ -263,89 +263,109 @@ const ParameterDecl* find_declaration(const Model& model, const ParamPath& path)
     return decls.open_ancestor(pattern);
 }
 
+namespace {
+
+void check_limits(const Study& study, const Model& model, const RunPlan& plan, const ValidateOptions& options) {
+    if (plan.run_count() > study.max_runs && !options.force) {
+        throw InputError("/axes", "the study expands to " + std::to_string(plan.run_count()) + " runs, more than the limit of " +
+                                      std::to_string(study.max_runs) + " (raise \"limits\": {\"max_runs\": N} or pass --force)");
+    }
+    const auto bytes = estimate_output_bytes(model, plan);
+    if (bytes > study.max_output_bytes && !options.force) {
+        throw InputError("/axes", "the results would take about " + std::to_string(bytes) + " bytes, more than the limit of " +
+                                      std::to_string(study.max_output_bytes) + " bytes (raise \"limits\": {\"max_output_bytes\": N} or pass --force)");
+    }
+}
+
+// Every value the study writes (its base, each case, each axis value) against the declarations.
+void check_declared(const Declarations& decls, const Study& study, UsualRangeNotes& notes) {
+    walk(decls, study.base, "", "", "/base", &notes);
+    for (const auto& axis : study.axes) {
+        if (axis.kind == Axis::Kind::cases) {
+            for (std::size_t k = 0; k < axis.cases.size(); ++k) {
+                walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k), &notes);
+            }
+            continue;
+        }
+        for (const auto& param : axis.params) {
+            const auto pattern = param.path.pattern();
+            const bool known = decls.exact(pattern) || decls.has_children(pattern) || decls.open_ancestor(pattern);
+            const std::string where = axis.kind == Axis::Kind::zip
+                                          ? axis.pointer + "/zip/" + escape_pointer_token(param.path.text())
+                                      : axis.kind == Axis::Kind::sample
+                                          ? axis.pointer + "/sample/params/" + escape_pointer_token(param.path.text())
+                                          : axis.pointer + "/param";
+            if (!known) throw InputError(where, decls.unknown_message(param.path.text(), pattern));
+            const std::string values_at = axis.kind == Axis::Kind::zip ? where : axis.pointer + "/values";
+            for (std::size_t k = 0; k < param.values.size(); ++k) {
+                // a sampled value has no place of its own in the file: point at its [low, high]
+                walk(decls, param.values[k], pattern, param.path.text(),
+                     axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k), &notes);
+            }
+        }
+    }
+}
+
+void assign_checked(const Axis& axis, std::size_t k, json& input) {
+    try {
+        axis.apply(k, input);
+    } catch (const std::out_of_range& e) {
+        throw InputError(axis.pointer, std::string("cannot set ") + e.what());
+    }
+}
+
+// model.check(input), its errors rebased onto the study: onto `axis` value k, else (run 0) onto the
+// axis or the base that set the value.
+void model_check(const Study& study, const Model& model, const json& input, const Axis* axis, std::size_t k) {
+    try {
+        model.check(input);
+    } catch (const InputError& e) {
+        if (axis) throw InputError(rebase(e.pointer(), axis, k), e.message());
+        for (const auto& any_axis : study.axes) {  // run 0: every axis sits at its first value
+            auto where = rebase(e.pointer(), &any_axis, 0);
+            if (where.rfind("/base", 0) != 0) throw InputError(where, e.message());
+        }
+        throw InputError("/base" + e.pointer(), e.message());
+    }
+}
+
+// The model's own rules: the first run, then each axis value in turn.
+void check_with_model(const Study& study, const Model& model, const RunPlan& plan, const ValidateOptions& options) {
+    json first = study.base;
+    for (const auto& axis : study.axes) assign_checked(axis, 0, first);
+    model_check(study, model, first, nullptr, 0);
+    const auto first_indices = plan.indices(0);
+    const unsigned threads = resolve_threads(options.threads);
+    for (std::size_t a = 0; a < study.axes.size(); ++a) {
+        const auto& axis = study.axes[a];
+        const std::size_t n = std::min(axis.size(), options.max_checked_values_per_axis);
+        check_in_parallel(threads, n, [&](std::size_t begin, std::size_t end, auto&& go_on) {
+            json input;
+            if (plan.leaves_disjoint()) input = first;
+            for (std::size_t k = begin; k < end && go_on(k); ++k) {
+                if (plan.leaves_disjoint()) {
+                    assign_checked(axis, k, input);  // the other axes' leaves stay at their first values
+                } else {
+                    input = study.base;
+                    for (std::size_t b = 0; b < study.axes.size(); ++b)
+                        assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
+                }
+                model_check(study, model, input, &axis, k);
+            }
+        });
+    }
+}
+
+}  // namespace
+
 RunPlan validate_study(const Study& study, const Model& model, const ValidateOptions& options) {
     const Declarations decls(model);
     try {
         RunPlan plan(study.base, study.axes);
-        if (plan.run_count() > study.max_runs && !options.force) {
-            throw InputError("/axes", "the study expands to " + std::to_string(plan.run_count()) + " runs, more than the limit of " +
-                                          std::to_string(study.max_runs) + " (raise \"limits\": {\"max_runs\": N} or pass --force)");
-        }
-        const auto bytes = estimate_output_bytes(model, plan);
-        if (bytes > study.max_output_bytes && !options.force) {
-            throw InputError("/axes", "the results would take about " + std::to_string(bytes) + " bytes, more than the limit of " +
-                                          std::to_string(study.max_output_bytes) + " bytes (raise \"limits\": {\"max_output_bytes\": N} or pass --force)");
-        }
+        check_limits(study, model, plan, options);
         UsualRangeNotes notes;
-        walk(decls, study.base, "", "", "/base", &notes);
-        for (const auto& axis : study.axes) {
-            if (axis.kind == Axis::Kind::cases) {
-                for (std::size_t k = 0; k < axis.cases.size(); ++k) {
-                    walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k), &notes);
-                }
-                continue;
-            }
-            for (const auto& param : axis.params) {
-                const auto pattern = param.path.pattern();
-                const bool known = decls.exact(pattern) || decls.has_children(pattern) || decls.open_ancestor(pattern);
-                const std::string where = axis.kind == Axis::Kind::zip
-                                              ? axis.pointer + "/zip/" + escape_pointer_token(param.path.text())
-                                          : axis.kind == Axis::Kind::sample
-                                              ? axis.pointer + "/sample/params/" + escape_pointer_token(param.path.text())
-                                              : axis.pointer + "/param";
-                if (!known) throw InputError(where, decls.unknown_message(param.path.text(), pattern));
-                const std::string values_at = axis.kind == Axis::Kind::zip ? where : axis.pointer + "/values";
-                for (std::size_t k = 0; k < param.values.size(); ++k) {
-                    // a sampled value has no place of its own in the file: point at its [low, high]
-                    walk(decls, param.values[k], pattern, param.path.text(),
-                         axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k), &notes);
-                }
-            }
-        }
-
-        // The model's own rules: the first run, then each axis value in turn.
-        auto assign_checked = [&](const Axis& axis, std::size_t k, json& input) {
-            try {
-                axis.apply(k, input);
-            } catch (const std::out_of_range& e) {
-                throw InputError(axis.pointer, std::string("cannot set ") + e.what());
-            }
-        };
-        auto model_check = [&](const json& input, const Axis* axis, std::size_t k) {
-            try {
-                model.check(input);
-            } catch (const InputError& e) {
-                if (axis) throw InputError(rebase(e.pointer(), axis, k), e.message());
-                for (const auto& any_axis : study.axes) {  // run 0: every axis sits at its first value
-                    auto where = rebase(e.pointer(), &any_axis, 0);
-                    if (where.rfind("/base", 0) != 0) throw InputError(where, e.message());
-                }
-                throw InputError("/base" + e.pointer(), e.message());
-            }
-        };
-        json first = study.base;
-        for (const auto& axis : study.axes) assign_checked(axis, 0, first);
-        model_check(first, nullptr, 0);
-        const auto first_indices = plan.indices(0);
-        const unsigned threads = resolve_threads(options.threads);
-        for (std::size_t a = 0; a < study.axes.size(); ++a) {
-            const auto& axis = study.axes[a];
-            const std::size_t n = std::min(axis.size(), options.max_checked_values_per_axis);
-            check_in_parallel(threads, n, [&](std::size_t begin, std::size_t end, auto&& go_on) {
-                json input;
-                if (plan.leaves_disjoint()) input = first;
-                for (std::size_t k = begin; k < end && go_on(k); ++k) {
-                    if (plan.leaves_disjoint()) {
-                        assign_checked(axis, k, input);  // the other axes' leaves stay at their first values
-                    } else {
-                        input = study.base;
-                        for (std::size_t b = 0; b < study.axes.size(); ++b)
-                            assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
-                    }
-                    model_check(input, &axis, k);
-                }
-            });
-        }
+        check_declared(decls, study, notes);
+        check_with_model(study, model, plan, options);
         if (options.warnings) {
             for (const auto& [pointer, text] : notes.messages()) {
                 auto [where, at] = study.locate(pointer);

@@ -132,85 +132,59 @@ void check_pair(const CardReader& r, const std::string& name, std::pair<double, 
     check_range(r, r.line(), name + "(2)", values.second, pattern.substr(0, at) + "rear" + pattern.substr(at + 6));
 }
 
-DeckCase read_case(CardReader& r) {
-    DeckCase c;
-    auto note = [&](const std::string& s) { c.notes.push_back(s); };
-    const std::size_t first_line = r.line() + 1;
-    // Card 1: BMPWDT (dead), NREC, DSPACE, NLCROS, NRCRDI, NRCRDF
-    r.card("card 1");
-    const std::size_t card1_line = r.line();  // DSPACE and NREC are checked after the crossing cards
-    const double card1_bump_width = r.real(1, 10, 2, "BMPWDT");
-    long long nrec = r.integer(11, 10, "NREC");
-    const double dspace = r.real(21, 10, 2, "DSPACE");
-    const long long nlcros = r.integer(31, 10, "NLCROS");
-    if (card1_bump_width != 0.0) note("card 1 BMPWDT is not used by the listing (card 29's is)");
+// Cards 2-3: the grade crossing's geometry (NLCROS != 0); sets NREC from its total length.
+json read_crossing(CardReader& r, double dspace, std::size_t card1_line, long long& nrec) {
     json crossing;
-    if (nlcros != 0) {
-        r.card("card 2 (i)");
-        const char* names1[] = {"A1", "A2", "B1", "B2", "C1", "C2", "D1", "D2"};
-        double v1[8];
-        for (int i = 0; i < 8; ++i) v1[i] = r.real(1 + 10 * i, 10, 2, names1[i]);
-        const char* keys1[] = {"approach_length_in", "departure_length_in", "ramp_length_in", "exit_ramp_length_in",
-                               "gap_width_in",       "exit_gap_width_in",   "flangeway_width_in", "exit_flangeway_width_in"};
-        for (int i = 0; i < 8; ++i) check_range(r, r.line(), names1[i], v1[i], std::string("crossing.") + keys1[i]);
-        r.card("card 2 (ii)");
-        const double t1 = r.real(1, 10, 2, "T1"), t2 = r.real(11, 10, 2, "T2"), ee = r.real(21, 10, 2, "EE");
-        check_range(r, r.line(), "T1", t1, "crossing.rail_top_width_in");
-        check_range(r, r.line(), "T2", t2, "crossing.exit_rail_top_width_in");
-        check_range(r, r.line(), "EE", ee, "crossing.middle_length_in");
-        r.card("card 3");
-        const char* names3[] = {"SM1", "SM2", "BH1", "BH2", "CH1", "CH2", "TH1", "TH2", "DH1", "DH2"};
-        double v3[10];
-        for (int i = 0; i < 10; ++i) v3[i] = r.real(1 + 5 * i, 5, 3, names3[i]);
-        crossing = {{"approach_length_in", v1[0]},     {"departure_length_in", v1[1]},
-                    {"ramp_length_in", v1[2]},         {"exit_ramp_length_in", v1[3]},
-                    {"gap_width_in", v1[4]},           {"exit_gap_width_in", v1[5]},
-                    {"flangeway_width_in", v1[6]},     {"exit_flangeway_width_in", v1[7]},
-                    {"rail_top_width_in", t1},         {"exit_rail_top_width_in", t2},
-                    {"middle_length_in", ee},          {"ramp_toe_step_in", v3[0]},
-                    {"exit_ramp_toe_step_in", v3[1]},  {"ramp_rise_in", v3[2]},
-                    {"exit_ramp_rise_in", v3[3]},      {"gap_depth_in", v3[4]},
-                    {"exit_gap_depth_in", v3[5]},      {"rail_height_in", v3[6]},
-                    {"exit_rail_height_in", v3[7]},    {"flangeway_depth_in", v3[8]},
-                    {"exit_flangeway_depth_in", v3[9]}};
-        // Main program: X = sum of all lengths; NREC = X/XDIST + 1 with XDIST = 750*DSPACE.
-        const double x = v1[0] + v1[1] + v1[2] + v1[3] + t1 + t2 + v1[4] + v1[5] + v1[6] + v1[7] + ee;
-        if (!(dspace > 0.0)) r.fail_at(card1_line, "card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
-        // A crossing of a million 750-point records (>= 11 000 miles at 1 in spacing) is a misread
-        // card, and a larger count would not even convert to an integer (found by fuzzing).
-        const double records = x / (dspace * static_cast<double>(units::points_per_record));
-        if (!(records >= 0.0 && records < max_crossing_records)) {
-            r.fail_at(card1_line, "cards 2-3: the crossing's lengths sum to " + number_text(x) + " in, " + number_text(records) +
-                                      " profile records at DSPACE = " + number_text(dspace) + " in (expected fewer than " +
-                                      number_text(max_crossing_records) + ")");
-        }
-        nrec = static_cast<long long>(records) + 1;
+    r.card("card 2 (i)");
+    const char* names1[] = {"A1", "A2", "B1", "B2", "C1", "C2", "D1", "D2"};
+    double v1[8];
+    for (int i = 0; i < 8; ++i) v1[i] = r.real(1 + 10 * i, 10, 2, names1[i]);
+    const char* keys1[] = {"approach_length_in", "departure_length_in", "ramp_length_in", "exit_ramp_length_in",
+                           "gap_width_in",       "exit_gap_width_in",   "flangeway_width_in", "exit_flangeway_width_in"};
+    for (int i = 0; i < 8; ++i) check_range(r, r.line(), names1[i], v1[i], std::string("crossing.") + keys1[i]);
+    r.card("card 2 (ii)");
+    const double t1 = r.real(1, 10, 2, "T1"), t2 = r.real(11, 10, 2, "T2"), ee = r.real(21, 10, 2, "EE");
+    check_range(r, r.line(), "T1", t1, "crossing.rail_top_width_in");
+    check_range(r, r.line(), "T2", t2, "crossing.exit_rail_top_width_in");
+    check_range(r, r.line(), "EE", ee, "crossing.middle_length_in");
+    r.card("card 3");
+    const char* names3[] = {"SM1", "SM2", "BH1", "BH2", "CH1", "CH2", "TH1", "TH2", "DH1", "DH2"};
+    double v3[10];
+    for (int i = 0; i < 10; ++i) v3[i] = r.real(1 + 5 * i, 5, 3, names3[i]);
+    crossing = {{"approach_length_in", v1[0]},     {"departure_length_in", v1[1]},
+                {"ramp_length_in", v1[2]},         {"exit_ramp_length_in", v1[3]},
+                {"gap_width_in", v1[4]},           {"exit_gap_width_in", v1[5]},
+                {"flangeway_width_in", v1[6]},     {"exit_flangeway_width_in", v1[7]},
+                {"rail_top_width_in", t1},         {"exit_rail_top_width_in", t2},
+                {"middle_length_in", ee},          {"ramp_toe_step_in", v3[0]},
+                {"exit_ramp_toe_step_in", v3[1]},  {"ramp_rise_in", v3[2]},
+                {"exit_ramp_rise_in", v3[3]},      {"gap_depth_in", v3[4]},
+                {"exit_gap_depth_in", v3[5]},      {"rail_height_in", v3[6]},
+                {"exit_rail_height_in", v3[7]},    {"flangeway_depth_in", v3[8]},
+                {"exit_flangeway_depth_in", v3[9]}};
+    // Main program: X = sum of all lengths; NREC = X/XDIST + 1 with XDIST = 750*DSPACE.
+    const double x = v1[0] + v1[1] + v1[2] + v1[3] + t1 + t2 + v1[4] + v1[5] + v1[6] + v1[7] + ee;
+    if (!(dspace > 0.0)) r.fail_at(card1_line, "card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
+    // A crossing of a million 750-point records (>= 11 000 miles at 1 in spacing) is a misread
+    // card, and a larger count would not even convert to an integer (found by fuzzing).
+    const double records = x / (dspace * static_cast<double>(units::points_per_record));
+    if (!(records >= 0.0 && records < max_crossing_records)) {
+        r.fail_at(card1_line, "cards 2-3: the crossing's lengths sum to " + number_text(x) + " in, " + number_text(records) +
+                                  " profile records at DSPACE = " + number_text(dspace) + " in (expected fewer than " +
+                                  number_text(max_crossing_records) + ")");
     }
-    if (nrec == 0) {
-        r.fail_at(card1_line, "card 1: NREC = 0 selects a natural profile on tape 10, which is not part of the card deck; "
-               "convert it to CSV or HDF5 and give profile.measured.file");
-    }
-    if (nrec < 0) r.fail_at(card1_line, "card 1: NREC < 0 re-reads a profile tape left by an earlier run; not supported");
-    check_range(r, card1_line, "DSPACE", dspace, "profile.spacing_in");
-    // READIN: cards 4-28
-    r.card("card 4");
-    const long long naxl = r.integer(1, 10, "NAXL");
-    const long long iexcit = r.integer(11, 10, "IEXCIT");
-    if (naxl != 2) note("card 4 NAXL = " + std::to_string(naxl) + " ignored: the model has two axles");
-    if (iexcit != 3) note("card 4 IEXCIT = " + std::to_string(iexcit) + " ignored (the listing expects 3)");
-    r.card("card 5");  // DSTR, DSTL, AMPR, AMPL, SPACER, SPACEL, WLR, WLL: printed only
-    r.card("card 6");  // V: overwritten from SPEED by DRIVER
-    r.card("card 7");
-    const double clotol = r.real(1, 10, 3, "CLOTOL");
-    const double tlim = r.real(11, 10, 3, "TLIM");
-    check_range(r, r.line(), "CLOTOL", clotol, "solver.tolerance");
-    check_range(r, r.line(), "TLIM", tlim, "time_limit_s");
-    r.card("card 8");
-    const double x12 = r.real(1, 10, 3, "X1(2)");
-    const double wheelbase = std::abs(x12);
-    check_range(r, r.line(), "|X1(2)|", wheelbase, "vehicle.wheelbase_in");
-    note("card 8 X1(2) = " + number_text(x12) + " in read as a wheelbase of " + number_text(wheelbase) +
-         " in with the rear axle trailing the front (the listing's sign convention, notes item 7)");
+    nrec = static_cast<long long>(records) + 1;
+    return crossing;
+}
+
+// Cards 9-26, J = 1 front, 2 rear: each axle's vehicle data and the pavement under its wheels.
+struct AxleCards {
+    json front;
+    json rear;
+    json pavement;
+};
+
+AxleCards read_axle_cards(CardReader& r) {
     const auto [w1, w2] = pair_card(r, "card 9", "W(J)");
     check_pair(r, "W", {w1, w2}, "vehicle.{axle}.track_width_in");
     const auto [axawt1, axawt2] = pair_card(r, "card 10", "AXAWT(J)");
@@ -247,6 +221,56 @@ DeckCase read_case(CardReader& r) {
     check_pair(r, "PVWTR", {pvr1, pvr2}, "pavement.{axle}.right.vibrating_weight_lb");
     const auto [pvl1, pvl2] = pair_card(r, "card 26", "PVWTL(J)");
     check_pair(r, "PVWTL", {pvl1, pvl2}, "pavement.{axle}.left.vibrating_weight_lb");
+    AxleCards axles;
+    axles.front = {{"track_width_in", w1}, {"assembly_weight_lb", axawt1},
+                   {"right", side(wr1, skr1, csr1, tkr1, ctr1)}, {"left", side(wl1, skl1, csl1, tkl1, ctl1)}};
+    axles.rear = {{"track_width_in", w2}, {"assembly_weight_lb", axawt2},
+                  {"right", side(wr2, skr2, csr2, tkr2, ctr2)}, {"left", side(wl2, skl2, csl2, tkl2, ctl2)}};
+    axles.pavement = {{"front", {{"right", pavement(pkr1, cpr1, pvr1)}, {"left", pavement(pkl1, cpl1, pvl1)}}},
+                      {"rear", {{"right", pavement(pkr2, cpr2, pvr2)}, {"left", pavement(pkl2, cpl2, pvl2)}}}};
+    return axles;
+}
+
+DeckCase read_case(CardReader& r) {
+    DeckCase c;
+    auto note = [&](const std::string& s) { c.notes.push_back(s); };
+    const std::size_t first_line = r.line() + 1;
+    // Card 1: BMPWDT (dead), NREC, DSPACE, NLCROS, NRCRDI, NRCRDF
+    r.card("card 1");
+    const std::size_t card1_line = r.line();  // DSPACE and NREC are checked after the crossing cards
+    const double card1_bump_width = r.real(1, 10, 2, "BMPWDT");
+    long long nrec = r.integer(11, 10, "NREC");
+    const double dspace = r.real(21, 10, 2, "DSPACE");
+    const long long nlcros = r.integer(31, 10, "NLCROS");
+    if (card1_bump_width != 0.0) note("card 1 BMPWDT is not used by the listing (card 29's is)");
+    json crossing;
+    if (nlcros != 0) crossing = read_crossing(r, dspace, card1_line, nrec);
+    if (nrec == 0) {
+        r.fail_at(card1_line, "card 1: NREC = 0 selects a natural profile on tape 10, which is not part of the card deck; "
+               "convert it to CSV or HDF5 and give profile.measured.file");
+    }
+    if (nrec < 0) r.fail_at(card1_line, "card 1: NREC < 0 re-reads a profile tape left by an earlier run; not supported");
+    check_range(r, card1_line, "DSPACE", dspace, "profile.spacing_in");
+    // READIN: cards 4-28
+    r.card("card 4");
+    const long long naxl = r.integer(1, 10, "NAXL");
+    const long long iexcit = r.integer(11, 10, "IEXCIT");
+    if (naxl != 2) note("card 4 NAXL = " + std::to_string(naxl) + " ignored: the model has two axles");
+    if (iexcit != 3) note("card 4 IEXCIT = " + std::to_string(iexcit) + " ignored (the listing expects 3)");
+    r.card("card 5");  // DSTR, DSTL, AMPR, AMPL, SPACER, SPACEL, WLR, WLL: printed only
+    r.card("card 6");  // V: overwritten from SPEED by DRIVER
+    r.card("card 7");
+    const double clotol = r.real(1, 10, 3, "CLOTOL");
+    const double tlim = r.real(11, 10, 3, "TLIM");
+    check_range(r, r.line(), "CLOTOL", clotol, "solver.tolerance");
+    check_range(r, r.line(), "TLIM", tlim, "time_limit_s");
+    r.card("card 8");
+    const double x12 = r.real(1, 10, 3, "X1(2)");
+    const double wheelbase = std::abs(x12);
+    check_range(r, r.line(), "|X1(2)|", wheelbase, "vehicle.wheelbase_in");
+    note("card 8 X1(2) = " + number_text(x12) + " in read as a wheelbase of " + number_text(wheelbase) +
+         " in with the rear axle trailing the front (the listing's sign convention, notes item 7)");
+    const AxleCards axles = read_axle_cards(r);
     const std::string title = trim(r.card("card 27").substr(0, 64));
     const std::string vehicle_class = trim(r.card("card 28").substr(0, 32));
     // Card 29: SPEED, STRBMP, BMPHT, BMPWDT, BMPSPA, NPTTS (5G10.2, I10)
@@ -263,12 +287,9 @@ DeckCase read_case(CardReader& r) {
     in["vehicle"] = {
         {"name", vehicle_class},
         {"wheelbase_in", wheelbase},
-        {"front", {{"track_width_in", w1}, {"assembly_weight_lb", axawt1},
-                   {"right", side(wr1, skr1, csr1, tkr1, ctr1)}, {"left", side(wl1, skl1, csl1, tkl1, ctl1)}}},
-        {"rear", {{"track_width_in", w2}, {"assembly_weight_lb", axawt2},
-                  {"right", side(wr2, skr2, csr2, tkr2, ctr2)}, {"left", side(wl2, skl2, csl2, tkl2, ctl2)}}}};
-    in["pavement"] = {{"front", {{"right", pavement(pkr1, cpr1, pvr1)}, {"left", pavement(pkl1, cpl1, pvl1)}}},
-                      {"rear", {{"right", pavement(pkr2, cpr2, pvr2)}, {"left", pavement(pkl2, cpl2, pvl2)}}}};
+        {"front", axles.front},
+        {"rear", axles.rear}};
+    in["pavement"] = axles.pavement;
     if (!crossing.is_null()) in["crossing"] = crossing;
     // FBUMP is active when STRBMP > 0, BMPWDT != 0 and NMBMPS != 0; NMBMPS is forced to 4 (NREC != 0).
     if (strbmp > 0.0 && bmpwdt != 0.0) {

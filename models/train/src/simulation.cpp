@@ -128,67 +128,73 @@ public:
         hcf();
         truck(t);
         cvfs(t);
-        const int base = 6 * nc_;
-        switch (dof_) {
-        case DegreesOfFreedom::body:  // 13-14
-            for (int i = 1; i <= nc_; ++i) {
-                f_.fl[i] = 0.;
-                f_.fh[i] = wt_[i] / g * ddx_[i];
-                f_.rh[i] = f_.fh[i];
-            }
-            break;
-        case DegreesOfFreedom::lading:  // 4-5
-            for (int i = 1; i <= nc_; ++i) {
-                const std::size_t j = at(base + 2 * (i - 1));
-                xl_[i] = y[j];
-                dxl_[i] = y[j + 1];
-                f_.fh[i] = wt_[i] / g * ddx_[i];
-                f_.rh[i] = f_.fh[i];
-            }
-            lading_forces();
-            break;
-        case DegreesOfFreedom::trucks:
-        case DegreesOfFreedom::lading_and_trucks:
-            for (int i = 1; i <= nc_; ++i) {  // 6-7: the centre plate
-                const std::size_t i1 = at(6 * (i - 1));
-                xt_[i] = x_[i] + h_[i] * th_[i];
-                dxt_[i] = dx_[i] + h_[i] * dth_[i];
-                ddxt_[i] = ddx_[i] + h_[i] * dery[i1 + 5];
-            }
-            if (dof_ == DegreesOfFreedom::trucks) {  // 8-9
-                for (int i = 1; i <= nc_; ++i) {
-                    const std::size_t j = at(base + 4 * (i - 1));
-                    xf_[i] = y[j];
-                    dxf_[i] = y[j + 1];
-                    xr_[i] = y[j + 2];
-                    dxr_[i] = y[j + 3];
-                    f_.fl[i] = 0.;
-                }
-            } else {  // 10-11
-                for (int i = 1; i <= nc_; ++i) {
-                    const std::size_t j = at(base + 6 * (i - 1));
-                    xl_[i] = y[j];
-                    dxl_[i] = y[j + 1];
-                    xf_[i] = y[j + 2];
-                    dxf_[i] = y[j + 3];
-                    xr_[i] = y[j + 4];
-                    dxr_[i] = y[j + 5];
-                }
-                lading_forces();
-            }
-            for (int i = 1; i <= nc_; ++i) {  // 12
-                f_.fh[i] = riding_mass_force(ddxt_[i], dxt_[i], dxf_[i], xt_[i], xf_[i], f_.ft[i], truck_[i]).force_kips;
-            }
-            for (int i = 1; i <= nc_; ++i) {
-                f_.rh[i] = riding_mass_force(ddxt_[i], dxt_[i], dxr_[i], xt_[i], xr_[i], f_.rt[i], truck_[i]).force_kips;
-            }
-            break;
-        }
+        horizontal_forces(y, dery);
         derivatives(y, dery);
         for (auto& d : dery) {  // DO 25
             if (std::abs(d) < constants::derivative_flush) d = 0.0;
         }
         if (++fct_calls_ == 1) observe(t, false);
+    }
+
+    // FCT 4-14: the lading and truck states of the chosen degrees of freedom, and the horizontal
+    // forces FL, FH, RH on each car.
+    void horizontal_forces(const std::vector<double>& y, const std::vector<double>& dery) {
+    const int base = 6 * nc_;
+    switch (dof_) {
+    case DegreesOfFreedom::body:  // 13-14
+        for (int i = 1; i <= nc_; ++i) {
+            f_.fl[i] = 0.;
+            f_.fh[i] = wt_[i] / g * ddx_[i];
+            f_.rh[i] = f_.fh[i];
+        }
+        break;
+    case DegreesOfFreedom::lading:  // 4-5
+        for (int i = 1; i <= nc_; ++i) {
+            const std::size_t j = at(base + 2 * (i - 1));
+            xl_[i] = y[j];
+            dxl_[i] = y[j + 1];
+            f_.fh[i] = wt_[i] / g * ddx_[i];
+            f_.rh[i] = f_.fh[i];
+        }
+        lading_forces();
+        break;
+    case DegreesOfFreedom::trucks:
+    case DegreesOfFreedom::lading_and_trucks:
+        for (int i = 1; i <= nc_; ++i) {  // 6-7: the centre plate
+            const std::size_t i1 = at(6 * (i - 1));
+            xt_[i] = x_[i] + h_[i] * th_[i];
+            dxt_[i] = dx_[i] + h_[i] * dth_[i];
+            ddxt_[i] = ddx_[i] + h_[i] * dery[i1 + 5];
+        }
+        if (dof_ == DegreesOfFreedom::trucks) {  // 8-9
+            for (int i = 1; i <= nc_; ++i) {
+                const std::size_t j = at(base + 4 * (i - 1));
+                xf_[i] = y[j];
+                dxf_[i] = y[j + 1];
+                xr_[i] = y[j + 2];
+                dxr_[i] = y[j + 3];
+                f_.fl[i] = 0.;
+            }
+        } else {  // 10-11
+            for (int i = 1; i <= nc_; ++i) {
+                const std::size_t j = at(base + 6 * (i - 1));
+                xl_[i] = y[j];
+                dxl_[i] = y[j + 1];
+                xf_[i] = y[j + 2];
+                dxf_[i] = y[j + 3];
+                xr_[i] = y[j + 4];
+                dxr_[i] = y[j + 5];
+            }
+            lading_forces();
+        }
+        for (int i = 1; i <= nc_; ++i) {  // 12
+            f_.fh[i] = riding_mass_force(ddxt_[i], dxt_[i], dxf_[i], xt_[i], xf_[i], f_.ft[i], truck_[i]).force_kips;
+        }
+        for (int i = 1; i <= nc_; ++i) {
+            f_.rh[i] = riding_mass_force(ddxt_[i], dxt_[i], dxr_[i], xt_[i], xr_[i], f_.rt[i], truck_[i]).force_kips;
+        }
+        break;
+    }
     }
 
     // OUTP: print at T >= T1, then XCO = XC and SPO = SP (README, 4).
