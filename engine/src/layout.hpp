@@ -1,4 +1,4 @@
-// Pieces of the results-file layout (design.md §3) shared by the part writer and the assembler.
+// Pieces of the results-file layout (README, "Results files") shared by the part writer and the assembler.
 #pragma once
 
 #include <filesystem>

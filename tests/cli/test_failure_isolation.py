@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Numerical failure isolation (issue 8, item 5): each model is swept into a region where some runs
+"""Numerical failure isolation: each model is swept into a region where some runs
 must fail numerically, mixed with good runs. The failures are recorded (status 1, outcome and
 message in /failures, no numbers in their row) and every other run is intact: status 0, finite
 outputs, and bit-identical to the same run done alone in a one-run study.

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The per-run time budget: a deliberately slow run is stopped, recorded as failed with outcome
-"timeout", and the study finishes with every other run intact (issue 8, item 3). The test model
+"timeout", and the study finishes with every other run intact. The test model
 oscillator (sleep_s) and two real models (train, obstacle), which poll the deadline."""
 import math
 import os
