@@ -97,6 +97,7 @@ ReturnToService=2
 SlurmctldTimeout=30
 SlurmdTimeout=30
 MaxArraySize={self.max_array_size}
+DependencyParameters=kill_invalid_depend
 NodeName=localhost NodeAddr=127.0.0.1 CPUs={self.cpus} State=UNKNOWN
 PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 """)

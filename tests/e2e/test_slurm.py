@@ -51,6 +51,25 @@ class Slurm(unittest.TestCase):
             with open(f"{out}.slurm/merge.log") as f:
                 self.assertEqual(f.read(), f"sweep: merged 4 parts into {out}: 72 runs\n")
 
+            # Resubmitted after the study changed: every task's --resume refuses its old part (the run
+            # identity differs), the array fails, the merge is never run and the merged file is kept.
+            with open(study, "w") as f:
+                json.dump(dict(GRID, base={"x0_m": 0.03, "modes": 2, "fail_above_stiffness": 650}), f)
+            again = subprocess.run([TESTBIN, "submit", study, "--slurm", "--tasks", "4", "-o", out], env=cluster.env,
+                                   capture_output=True, text=True)
+            self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+            lines = dict(line.split(" job ", 1) for line in again.stdout.splitlines() if " job " in line)
+            array_id, merge_id = lines["array"].strip(), lines["merge"].split()[0]
+            self.assertEqual(set(cluster.wait_job(array_id)), {"FAILED"}, cluster.logs())
+            self.assertEqual(cluster.wait_job(merge_id), ["CANCELLED"], cluster.logs())
+            for k in range(4):
+                with open(f"{out}.slurm/task-{k}.log") as f:
+                    self.assertIn(f"sweep: {study}: the study changed since {out}.slurm/part-{k}-of-4.h5 was written "
+                                  "(replace /base/x0_m); cannot resume: rerun with --force to start over\n", f.read())
+            kept = data_columns(out)
+            for name in a:
+                self.assertEqual(a[name], kept[name], name)
+
     def test_rejected_sbatch_is_an_error(self):
         with tempfile.TemporaryDirectory(prefix="sweep-slurm-study-") as work, SlurmCluster() as cluster:
             study = os.path.join(work, "grid.json")
