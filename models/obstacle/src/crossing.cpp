@@ -7,6 +7,7 @@
 #include "models/obstacle/crossing.hpp"
 #include "models/obstacle/forces.hpp"
 #include "models/obstacle/moveb.hpp"
+#include "models/obstacle/progress.hpp"
 #include "sweep/units.hpp"
 
 namespace sweep::obstacle {
@@ -40,10 +41,34 @@ EqsolSettings moveb_settings(const Options& o, double step) {
     return s;
 }
 
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, format, a, b, c);
+template <class... Args>
+std::string fmt(const char* format, Args... args) {
+    char buffer[512];
+    std::snprintf(buffer, sizeof buffer, format, args...);
     return buffer;
+}
+
+void note_residual(CrossingResult::Residual& r, int position, double ssq, double x_cg) {
+    ++r.positions;
+    if (ssq > r.worst_ssq) {
+        r.worst_ssq = ssq;
+        r.worst_position = position;
+        r.worst_x_cg = x_cg;
+    }
+}
+
+// "no progress at x = ... in": where, by how much, and what is known to help.
+std::string stall_message(const State& s, const Options& o, double step, int iloc, double exit_x, double ssqm) {
+    const std::string where =
+        fmt("no progress at x = %.2f in: the CG gained less than %.3g in (%.3g STEP) over positions %d-%d "
+            "(front wheel x = %.2f in of %.2f in, last MOVEB SSQM = %.3g in^2)",
+            s.x_cg[0], o.stall_min_gain_steps * step, o.stall_min_gain_steps, iloc - int(ProgressWatch::window) + 1,
+            iloc, s.x_wheel[0][0], exit_x, ssqm);
+    if (o.tolerance == ToleranceMode::tight)
+        return where + "; the tight step |dCG| = STEP is met by stepping back and forth here: options.tolerance "
+                       "\"legacy\" (the listing's forward root dx = sqrt|STEP^2 - dz^2|) may complete it";
+    return where + "; MOVEB finds no position STEP further on (no remedy known: check the CG height and the "
+                   "bottom profile against the obstacle)";
 }
 
 bool finite_state(const State& s) {
@@ -90,6 +115,9 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
     const EqsolSettings fset = forces_settings(o);
     const EqsolSettings mset = moveb_settings(o, g.step_in);
     const double exit_x = g.hub[front].hx[breakpoints - 1];  // U18: HX(1,10)
+    out.moveb_residual.acc = mset.acc;
+    out.forces_residual.acc = fset.acc;
+    ProgressWatch progress;
 
     ClearMemo clear_memo;  // the directions and solves of the last position (same bits: same results)
     ForcesMemo forces_memo;
@@ -98,13 +126,13 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
     do {
         if (expired && expired()) {
             out.failure = CrossingResult::Failure::timeout;
-            out.message = fmt("time budget exhausted at position %.0f (front wheel x = %.2f in of %.2f in)", iloc,
+            out.message = fmt("time budget exhausted at position %.0f (front wheel x = %.2f in of %.2f in)", double(iloc),
                               s.x_wheel[0][0], exit_x);
             return out;
         }
         if (iloc >= o.max_positions) {
             out.failure = CrossingResult::Failure::too_many_positions;
-            out.message = fmt("more than %.0f positions (STEP = %.4f in, front wheel x = %.2f in)", o.max_positions,
+            out.message = fmt("more than %.0f positions (STEP = %.4f in, front wheel x = %.2f in)", double(o.max_positions),
                               g.step_in, s.x_wheel[0][0]);
             return out;
         }
@@ -120,11 +148,12 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
         out.last_forces_ssq = f.ssq;
         out.max_forces_ssq = std::max(out.max_forces_ssq, f.ssq);
         if (!(f.ssq <= o.forces_fail_ssq)) ++out.forces_failures;
+        else if (f.ssq > fset.acc) note_residual(out.forces_residual, iloc, f.ssq, s.x_cg[0]);
         double fsum = f.wheels.fsum_lb;
         if (!std::isfinite(fsum) || !std::isfinite(c.clearance_in)) {
             out.failure = CrossingResult::Failure::diverged;
             out.message = fmt("non-finite clearance or tractive force at position %.0f (FSUM = %g, clearance = %g)",
-                              iloc, fsum, c.clearance_in);
+                              double(iloc), fsum, c.clearance_in);
             return out;
         }
         if (fsum > out.foomax_lb) {
@@ -150,13 +179,21 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
         out.max_moveb_ssq = std::max(out.max_moveb_ssq, m.ssq);
         if (!finite_state(s)) {
             out.failure = CrossingResult::Failure::diverged;
-            out.message = fmt("MOVEB produced a non-finite position after position %.0f (SSQM = %g)", iloc, m.ssq);
+            out.message = fmt("MOVEB produced a non-finite position after position %.0f (SSQM = %g)", double(iloc), m.ssq);
             return out;
         }
         if (m.passes_exhausted) ++out.moveb_state_failures;  // bogie/spridler states did not settle
         if (!(m.ssq <= o.moveb_abort_ssq)) {  // U14: the listing abandons the obstacle (no row)
             out.moveb_aborted = true;
+            out.aborted_after_spridler = m.spridler_substituted;
             break;
+        }
+        if (m.ssq > mset.acc) note_residual(out.moveb_residual, iloc, m.ssq, s.x_cg[0]);
+        if (progress.stalled_after(s.x_cg[0], s.z_cg[0], o.stall_min_gain_steps * g.step_in)) {
+            out.failure = CrossingResult::Failure::stalled;
+            out.positions = iloc;
+            out.message = stall_message(s, o, g.step_in, iloc, exit_x, m.ssq);
+            return out;
         }
     } while (s.x_wheel[0][0] <= exit_x);
 
@@ -166,13 +203,17 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
         out.flag = RowFlag::solver_failure;
         if (out.moveb_aborted)
             out.message = fmt("MOVEB could not place the vehicle: SSQM = %.4g in^2 > %.4g after position %.0f",
-                              out.max_moveb_ssq, o.moveb_abort_ssq, iloc);
+                              out.max_moveb_ssq, o.moveb_abort_ssq, double(iloc)) +
+                          (out.aborted_after_spridler && o.tolerance == ToleranceMode::tight
+                               ? " (after a spridler substitution: the tight step |dCG| = STEP cannot follow the "
+                                 "CG jump the spridler needs; options.tolerance \"legacy\" lets the CG jump)"
+                               : "");
         else if (out.forces_failures > 0)
             out.message = fmt("EQSOL CANNOT SOLVE FORCE & MOMENT EQS. at %.0f positions (max sum f^2 = %.4g lb^2)",
-                              out.forces_failures, out.max_forces_ssq);
+                              double(out.forces_failures), out.max_forces_ssq);
         else
             out.message = fmt("MOVEB bogie/spridler states did not settle within %.0f re-solves at %.0f positions",
-                              o.max_state_passes, out.moveb_state_failures);
+                              double(o.max_state_passes), double(out.moveb_state_failures));
     }
     return out;
 }

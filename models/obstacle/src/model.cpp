@@ -1,5 +1,6 @@
 // The obstacle model: declarations, check() and run() around cross().
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "models/obstacle/crossing.hpp"
@@ -155,7 +156,18 @@ std::vector<OutcomeDecl> make_outcomes() {
         {"moveb_aborted", "flagged",
          "flag 3: MOVEB ended with SSQM above 100: the listing abandoned the obstacle and wrote no row; the numbers "
          "are those gathered up to that position", "OBS78B listing, MOVEB return test (U14)"},
-        {"not_converged", "failed", "more than 200 000 positions without reaching the exit", "sweep (the listing has no cap)"},
+        {"moveb_residual", "flagged",
+         "MOVEB ended above its tolerance ACC = 0.1 STEP in^2 (tight: 1e-14) but not above 100 at some position: the "
+         "vehicle was placed off its hub profiles or off the STEP constraint; the numbers are the listing's",
+         "OBS78B listing: MOVEB's EQSOL call (ACC = .1*STEP, U13) and the SSQM > 100 abort test (U14), between which "
+         "the listing printed a normal row"},
+        {"forces_residual", "flagged",
+         "FORCES ended above its tolerance ACC = 1 (tight: 1e-8) but not above 100 at some position: the force and "
+         "moment equations were not met; the numbers are the listing's",
+         "OBS78B listing: FORCES' EQSOL call (ACC = 1., U21) and the SSQ > 100 test of FORMAT 962 (D18)"},
+        {"not_converged", "failed",
+         "no forward progress of the CG over 50 positions (\"no progress at x = ... in\"), or more than 200 000 "
+         "positions without reaching the exit", "sweep (the listing has no cap)"},
         {"diverged", "failed", "a non-finite vehicle state", "sweep"},
     };
 }
@@ -172,6 +184,16 @@ std::vector<SeriesDecl> make_series() {
         {"normal_force_rear_lb", "lb", "normal force on the rear support"},
         {"normal_force_trailer_lb", "lb", "normal force on the trailer support (0 without trailer)"},
     };
+}
+
+// A solve that ended above its tolerance: where, which solve, how far.
+std::string residual_message(const char* solve, const char* sum, const char* unit, const CrossingResult::Residual& r) {
+    char buffer[320];
+    std::snprintf(buffer, sizeof buffer,
+                  "%s ended above its tolerance at %d position(s): worst %s = %.4g %s > ACC = %.4g %s at position %d "
+                  "(CG x' = %.2f in)",
+                  solve, r.positions, sum, r.worst_ssq, unit, r.acc, unit, r.worst_position, r.worst_x_cg);
+    return buffer;
 }
 
 class ObstacleModel final : public Model {
@@ -229,6 +251,8 @@ RunResult ObstacleModel::run(const json& input, const RunContext& context) const
     if (r.flag == RowFlag::beyond_vertical) out.flag("beyond_vertical", r.message);
     else if (r.flag == RowFlag::solver_failure) out.flag(r.moveb_aborted ? "moveb_aborted" : "solver_failure", r.message);
     else if (r.flag != RowFlag::normal) out.message = r.message;
+    if (r.moveb_residual.positions > 0) out.flag("moveb_residual", residual_message("MOVEB", "sum ELEV^2", "in^2", r.moveb_residual));
+    if (r.forces_residual.positions > 0) out.flag("forces_residual", residual_message("FORCES (EQSOL)", "sum f^2", "lb^2", r.forces_residual));
     out.set(out_clrmin, r.clrmin_in);
     out.set(out_foomax, r.foomax_lb);
     out.set(out_foo, r.foo_lb);

@@ -160,6 +160,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     }
     s.nw[0] = el.nw[0];
     s.nw[1] = el.nw[1];
+    out.spridler_substituted = el.nw[0] == BogieState::spridler || el.nw[1] == BogieState::spridler;
 
     // surface angles under the loaded wheels (WHEEL1 with the IH left by ELEVAT)
     for (int i = 0; i < 2; ++i) {

@@ -21,3 +21,5 @@ obstacle_test(obstacle_validation_test validation validation_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/table/CMakeLists.txt)
   add_subdirectory(table)
 endif()
+
+obstacle_test(obstacle_solver_outcomes_test models solver_outcomes_test.cpp)

@@ -43,9 +43,21 @@ struct CrossingResult {
     double max_moveb_ssq = 0.0;
     bool moveb_aborted = false;   // U14: the listing wrote no row then
     int moveb_state_failures = 0; // positions where the bogie/spridler re-solves hit their cap
+    bool aborted_after_spridler = false;  // the aborting MOVEB solve had substituted a spridler
+    // Solves that ended above their own tolerance ACC but not above the listing's failure limit
+    // (100): the listing printed such rows as normal ones.
+    struct Residual {
+        int positions = 0;        // positions whose solve ended above ACC
+        int worst_position = 0;   // 1-based position of the largest residual
+        double worst_ssq = 0.0;   // that residual sum of squares
+        double worst_x_cg = 0.0;  // CG x' there (MOVEB: after the advance; FORCES: the position solved)
+        double acc = 0.0;         // the solve's tolerance
+    };
+    Residual moveb_residual, forces_residual;
     std::string message;          // why the row is flagged (empty for a normal row)
     // Numerical failures that leave no usable row (RunResult outcome), empty when the row is usable.
-    enum class Failure { none, timeout, diverged, too_many_positions } failure = Failure::none;
+    // stalled: no forward progress over ProgressWatch::window positions.
+    enum class Failure { none, timeout, diverged, too_many_positions, stalled } failure = Failure::none;
     std::optional<History> history;
 };
 

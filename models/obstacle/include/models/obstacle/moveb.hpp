@@ -21,6 +21,7 @@ struct MovebResult {
     int calls = 0;       // EQSOL calls of ELEVAT, all passes
     int passes = 0;      // solves (1 + re-solves after a state change)
     bool passes_exhausted = false;
+    bool spridler_substituted = false;  // the returned solve has a spridler in place of a support
 };
 
 // The directions of the last position, kept by the crossing loop: where the pitch is the same
