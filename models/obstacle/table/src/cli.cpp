@@ -54,6 +54,17 @@ std::string fixed(double v, int decimals) {
     return buffer;
 }
 
+// NRMM reads every row as a value: a failed or flagged cell must not reach it unmarked.
+void refuse_unreliable(const ResultsTable& results, const std::string& file) {
+    const std::vector<std::string> cells = unreliable_cells(results, file);
+    if (cells.empty()) return;
+    std::string what = std::to_string(cells.size()) + " of " + std::to_string(results.run_id.size()) +
+                       " cells are failed or flagged, and NRMM would read them as values (--allow-flagged writes "
+                       "them marked):";
+    for (const std::string& cell : cells) what += "\n  " + cell;
+    throw FileInputError(file, "/runs", what);
+}
+
 }  // namespace
 
 int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& services, std::ostream& out,
@@ -61,11 +72,15 @@ int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& 
     CLI::App app{"Write an obstacle study's results as the legacy NRMM/OBS78B table text", "sweep nrmm-table"};
     std::string results_file, output_file;
     app.add_option("OUT.h5", results_file, "results file of an obstacle study")->required();
+    bool allow_flagged = false;
     app.add_option("-o,--output", output_file, "write the table here (default: standard output)");
+    app.add_flag("--allow-flagged", allow_flagged,
+                 "write failed and flagged cells, marked (sentinel row or overprint), instead of refusing");
     if (const auto code = parse(app, nrmm_table_usage, args, out, err)) return *code;
     if (!services.load_results) throw std::logic_error("nrmm-table: the CLI gave no load_results service");
 
     const ResultsTable results = services.load_results(results_file);
+    if (!allow_flagged) refuse_unreliable(results, results_file);
     const std::string text = format_nrmm_table(table_from_results(results, results_file));
     if (output_file.empty()) {
         out << text;

@@ -83,7 +83,7 @@ InterpolatedValues interpolate(const LegacyTable& table, const ObstacleQuery& qu
         }
         if (node.solver_warning) {
             out.warnings.push_back("the table value at " + where + " (line " + std::to_string(node.line) +
-                                   ") is flagged EQSOL CANNOT SOLVE FORCE & MOMENT EQS.");
+                                   ") is flagged " + node.flag_text);
         }
         out.min_clearance_in += weight * node.min_clearance_in;
         out.max_force_lb += weight * node.max_force_lb;

@@ -19,6 +19,12 @@ constexpr const char* eqsol_warning = " EQSOL CANNOT SOLVE FORCE & MOMENT EQS.";
 // 191: (50H OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL/4F10.3)
 constexpr const char* vertical_message = " OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL";
 constexpr int overprint_columns = 60;
+// sweep's own, for an obstacle MOVEB abandoned (the listing wrote nothing there)
+constexpr const char* no_go_overprint = " MOVEB CANNOT PLACE VEHICLE: NO-GO SENTINEL ROW";
+
+void append_overprint(std::string& out, const std::string& text) {
+    out += "+" + std::string(overprint_columns, ' ') + text + "\n";
+}
 
 // 9075 (lost in the OCR; reconstructed from Appendix D): identifier / value pairs.
 void append_count(std::string& out, const char* name, int count) {
@@ -65,8 +71,17 @@ std::string format_nrmm_table(const NrmmTable& table) {
         switch (entry.kind) {
         case EntryKind::row:
             out += format_table_row(entry) + "\n";
-            if (entry.solver_warning) out += "+" + std::string(overprint_columns, ' ') + eqsol_warning + "\n";
+            if (!entry.overprint.empty()) append_overprint(out, entry.overprint);
+            else if (entry.solver_warning) append_overprint(out, eqsol_warning);
             break;
+        case EntryKind::no_go: {
+            TableEntry sentinel = entry;
+            sentinel.min_clearance_in = no_go_clearance_in;
+            sentinel.max_force_lb = sentinel.mean_force_lb = no_go_force_lb;
+            out += format_table_row(sentinel) + "\n";
+            append_overprint(out, no_go_overprint);
+            break;
+        }
         case EntryKind::beyond_vertical:
             out += std::string(vertical_message) + "\n" + identification_line(entry, table.grade_percent) + "\n";
             break;

@@ -1,5 +1,6 @@
 // A results file's rows -> the NRMM table grid (terrain-file order).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -82,7 +83,64 @@ std::string one_line(std::string text) {
     return text;
 }
 
+// 962's EQSOL text is the listing's; the others are sweep's, one per flag code of the model.
+constexpr const char* eqsol_overprint = " EQSOL CANNOT SOLVE FORCE & MOMENT EQS.";
+
+std::string overprint_of(const std::string& code, const std::string& why) {
+    if (code == "solver_failure")
+        return why.rfind("MOVEB", 0) == 0 ? " MOVEB STATES DID NOT SETTLE" : eqsol_overprint;
+    if (code == "moveb_residual") return " MOVEB RESIDUAL ABOVE TOLERANCE";
+    if (code == "forces_residual") return " FORCES (EQSOL) RESIDUAL ABOVE TOLERANCE";
+    return " RUN FLAGGED: " + code;
+}
+
+// What the row of run `r` becomes: a row (maybe overprinted), the FORMAT 191 pair, a no-go
+// sentinel row, or the not-completed pair. `values`: CLRMIN, FOOMAX, FOO.
+void mark_entry(TableEntry& entry, const ResultsTable& results, std::size_t r, int flag, std::array<double, 3> values) {
+    const int status = r < results.status.size() ? results.status[r] : 0;
+    const bool finite = std::isfinite(values[0]) && std::isfinite(values[1]) && std::isfinite(values[2]);
+    const std::string code = r < results.failure_code.size() ? results.failure_code[r] : "";
+    const std::string why = r < results.failure_message.size() ? one_line(results.failure_message[r]) : "";
+    const bool row = flag != static_cast<int>(RowFlag::beyond_vertical) && finite && (status == 0 || status == 3) &&
+                     code != "moveb_aborted";
+    if (row) {
+        entry.min_clearance_in = values[0];
+        entry.max_force_lb = values[1];
+        entry.mean_force_lb = values[2];
+        if (status == 3) entry.overprint = overprint_of(code, why);
+        else entry.solver_warning = flag == static_cast<int>(RowFlag::solver_failure);  // results without flagged status
+    } else if (flag == static_cast<int>(RowFlag::beyond_vertical)) {
+        entry.kind = EntryKind::beyond_vertical;
+    } else if (status == 3 && code == "moveb_aborted") {
+        entry.kind = EntryKind::no_go;  // the listing wrote no row: never the partial values
+        entry.message = why;
+    } else {
+        entry.kind = EntryKind::not_completed;
+        entry.message = !why.empty() ? why : status == 2 ? "not run" : status == 1 ? "run failed" : "output is not a number";
+    }
+}
+
+const char* status_text(int status) {
+    return status == 1 ? "failed" : status == 2 ? "not run" : status == 3 ? "flagged" : "ok";
+}
+
 }  // namespace
+
+std::vector<std::string> unreliable_cells(const ResultsTable& results, const std::string& file) {
+    const std::vector<double> heights = parameter_values(results, file, height_param, std::nullopt);
+    const std::vector<double> angles = parameter_values(results, file, angle_param, std::nullopt);
+    const std::vector<double> widths = parameter_values(results, file, width_param, std::nullopt);
+    std::vector<std::string> cells;
+    for (std::size_t r = 0; r < results.run_id.size(); ++r) {
+        const int status = r < results.status.size() ? results.status[r] : 0;
+        if (status == 0) continue;
+        const std::string code = r < results.failure_code.size() ? results.failure_code[r] : "";
+        const std::string why = r < results.failure_message.size() ? one_line(results.failure_message[r]) : "";
+        cells.push_back(node_text(heights[r], angles[r], widths[r]) + ": " + status_text(status) +
+                        (code.empty() ? "" : " " + code) + (why.empty() ? "" : ": " + why));
+    }
+    return cells;
+}
 
 NrmmTable table_from_results(const ResultsTable& results, const std::string& file) {
     if (results.model != "obstacle") {
@@ -152,21 +210,7 @@ NrmmTable table_from_results(const ResultsTable& results, const std::string& fil
         entry.width_in = widths[r];
         const double flag_value = flags ? (*flags)[r] : 0.0;
         const int flag = std::isfinite(flag_value) ? static_cast<int>(std::lround(flag_value)) : 0;
-        const int status = r < results.status.size() ? results.status[r] : 0;
-        const bool finite = std::isfinite(clrmin[r]) && std::isfinite(foomax[r]) && std::isfinite(foo[r]);
-        if (flag == static_cast<int>(RowFlag::beyond_vertical)) {
-            entry.kind = EntryKind::beyond_vertical;
-        } else if (status != 0 || !finite) {
-            entry.kind = EntryKind::not_completed;
-            std::string why = r < results.failure_message.size() ? one_line(results.failure_message[r]) : "";
-            if (why.empty()) why = status == 2 ? "not run" : status == 1 ? "run failed" : "output is not a number";
-            entry.message = why;
-        } else {
-            entry.min_clearance_in = clrmin[r];
-            entry.max_force_lb = foomax[r];
-            entry.mean_force_lb = foo[r];
-            entry.solver_warning = flag == static_cast<int>(RowFlag::solver_failure);
-        }
+        mark_entry(entry, results, r, flag, {clrmin[r], foomax[r], foo[r]});
         table.entries.push_back(std::move(entry));
     }
     return table;

@@ -15,6 +15,21 @@ namespace sweep::obstacle_table {
 
 namespace {
 
+// A "+" overprint line after a row: the listing's EQSOL warning or sweep's solver flags flag the
+// row (interp warns); the no-go sentinel row of an abandoned obstacle has no value at all.
+void mark_overprint(GridNode& node, const std::string& line) {
+    std::string text = line.substr(1);
+    text.erase(0, text.find_first_not_of(' '));
+    if (text.find("NO-GO") != std::string::npos) {
+        node.has_value = false;
+        node.note = text;
+    } else if (text.find("EQSOL") != std::string::npos || text.find("MOVEB") != std::string::npos ||
+               text.find("FORCES") != std::string::npos || text.find("FLAGGED") != std::string::npos) {
+        node.solver_warning = true;
+        node.flag_text = text;
+    }
+}
+
 // Printed HOVALS/AVALS/WVALS have 2 decimals, the identification lines 3 (and OBAA in degrees):
 // two readings of one grid value differ by at most half a unit in the second decimal.
 constexpr double grid_match_tolerance = 0.0051;
@@ -160,9 +175,7 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
         const std::string line = trimmed(lines[i]);
         if (line.empty()) continue;
         if (line[0] == '+') {  // overprint: carriage control '+' continues the previous line
-            if (line.find("EQSOL") != std::string::npos && !entries.empty() && entries.back().node.has_value) {
-                entries.back().node.solver_warning = true;
-            }
+            if (!entries.empty() && entries.back().node.has_value) mark_overprint(entries.back().node, line);
             continue;
         }
         const auto words = words_of(line);

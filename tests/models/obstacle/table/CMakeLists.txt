@@ -8,7 +8,8 @@ set(obstacle_table_tests
   test_interpolation
   test_terrain_file
   test_table_cli
-  test_table_chain)
+  test_table_chain
+  test_flagged_cells)
 foreach(test IN LISTS obstacle_table_tests)
   add_executable(obstacle_table_${test} ${test}.cpp)
   target_link_libraries(obstacle_table_${test} PRIVATE sweep_obstacle_table GTest::gtest_main sweep_warnings)

@@ -40,7 +40,7 @@ TEST(TableCli, RegistersTheCommandsAndTheImporter) {
     const auto cmds = commands();
     ASSERT_EQ(cmds.size(), 2u);
     EXPECT_EQ(cmds[0].name, "nrmm-table");
-    EXPECT_EQ(cmds[0].usage, "OUT.h5 [-o FILE]");
+    EXPECT_EQ(cmds[0].usage, "OUT.h5 [-o FILE] [--allow-flagged]");
     EXPECT_EQ(cmds[1].name, "interp");
     EXPECT_EQ(cmds[1].usage, "TABLE --height H --angle A --width W");
     const auto imps = importers();
@@ -97,12 +97,12 @@ TEST(TableCli, UsageErrorsReturnTwo) {
 
     std::ostringstream out3, err3;
     EXPECT_EQ(run_nrmm_table({}, CommandServices{}, out3, err3), 2);
-    EXPECT_EQ(err3.str(), "sweep nrmm-table: OUT.h5 is required\nusage: sweep nrmm-table OUT.h5 [-o FILE]\n");
+    EXPECT_EQ(err3.str(), "sweep nrmm-table: OUT.h5 is required\nusage: sweep nrmm-table OUT.h5 [-o FILE] [--allow-flagged]\n");
 
     std::ostringstream out4, err4;
     EXPECT_EQ(run_nrmm_table({"a.h5", "--bogus"}, CommandServices{}, out4, err4), 2);
     EXPECT_EQ(err4.str(), "sweep nrmm-table: The following argument was not expected: --bogus\n"
-                          "usage: sweep nrmm-table OUT.h5 [-o FILE]\n");
+                          "usage: sweep nrmm-table OUT.h5 [-o FILE] [--allow-flagged]\n");
 
     std::ostringstream out5, err5;
     EXPECT_EQ(run_interp({"--help"}, out5, err5), 0);

@@ -11,7 +11,7 @@
 
 namespace sweep::obstacle_table {
 
-inline constexpr const char* nrmm_table_usage = "OUT.h5 [-o FILE]";
+inline constexpr const char* nrmm_table_usage = "OUT.h5 [-o FILE] [--allow-flagged]";
 inline constexpr const char* interp_usage = "TABLE --height H --angle A --width W";
 
 int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& services, std::ostream& out,

@@ -13,8 +13,11 @@
 // Obstacles that produced no row, as the listing writes them into the same file:
 //   beyond vertical       " OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL" / 4F10.3 OBH,OBAA,OBW,GRADE
 //   solver failure        the row, then "+" 60X " EQSOL CANNOT SOLVE FORCE & MOMENT EQS." (overprint)
-//   run not completed     " OBSTACLE NOT COMPLETED: <why>" / 4F10.3 OBH,OBAA,OBW,GRADE  (sweep's own:
-//                         the listing wrote nothing for an abandoned obstacle; see README)
+//   run not completed     " OBSTACLE NOT COMPLETED: <why>" / 4F10.3 OBH,OBAA,OBW,GRADE  (sweep's own)
+//   MOVEB aborted         a no-go sentinel row (CLRMIN -99.99, FOOMAX = FOO = 9999999.9 with the
+//                         obstacle's HOVALS, AVALS, WVALS), then "+" 60X " MOVEB CANNOT PLACE VEHICLE:
+//                         NO-GO SENTINEL ROW" (sweep's own: the listing wrote nothing, see README)
+//   a flagged solve       the row, then "+" 60X " MOVEB RESIDUAL ABOVE TOLERANCE" (or FORCES ...)
 #pragma once
 
 #include <string>
@@ -36,7 +39,13 @@ enum class EntryKind {
     row,              // a data row (possibly with the EQSOL warning)
     beyond_vertical,  // message + identification line instead of a row
     not_completed,    // message + identification line instead of a row
+    no_go,            // MOVEB abandoned the obstacle: sentinel row + overprint
 };
+
+// The no-go sentinel row's values: deep interference and a force no vehicle has, so a reader that
+// takes them as numbers sees an impassable obstacle, never an easy one.
+inline constexpr double no_go_clearance_in = -99.99;  // the most negative F6.2
+inline constexpr double no_go_force_lb = 9999999.9;   // the largest F9.1
 
 struct TableEntry {
     // Grid coordinates of the obstacle, as the terrain file gives them.
@@ -48,6 +57,7 @@ struct TableEntry {
     double max_force_lb = 0.0;        // FOOMAX
     double mean_force_lb = 0.0;       // FOO
     bool solver_warning = false;      // EQSOL could not solve at the last position (flag 3)
+    std::string overprint;            // the "+" line after the row (empty: none); set for flagged runs
     std::string message;              // why an obstacle was not completed
 };
 
@@ -70,5 +80,9 @@ std::string format_table_row(const TableEntry& entry);
 // swept are taken from the study's "base". `file` names the results file in error messages.
 // Throws FileInputError(file, pointer, message) when the results are not one complete grid.
 NrmmTable table_from_results(const ResultsTable& results, const std::string& file);
+
+// The cells an NRMM table must not carry as plain values: one line per failed, not-run or flagged
+// run, "height H in, angle A deg, width W in: <status> <code>: <reason>" (terrain order).
+std::vector<std::string> unreliable_cells(const ResultsTable& results, const std::string& file);
 
 }  // namespace sweep::obstacle_table

@@ -19,7 +19,8 @@ struct GridNode {
     double min_clearance_in = 0.0;  // CLRMIN
     double max_force_lb = 0.0;      // FOOMAX
     double mean_force_lb = 0.0;     // FOO
-    bool solver_warning = false;    // EQSOL CANNOT SOLVE at this obstacle
+    bool solver_warning = false;    // the row is overprinted with a solver flag (EQSOL CANNOT SOLVE, MOVEB ...)
+    std::string flag_text = "EQSOL CANNOT SOLVE FORCE & MOMENT EQS.";  // that overprint
     std::string note;               // the message line(s) of an obstacle without a row
     int line = 0;                   // where in the file (1-based)
 };
