@@ -1,4 +1,5 @@
 // The obstacle loop body of OBS78B [L2185-2520] (ALGORITHM.md Sec. 4.3-4.6, 11).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -93,7 +94,8 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
     }
     Obstacle ob = obstacle_in;
     if (180.0 - ob.approach_angle_deg < 0.0) ob.height_in = -std::fabs(ob.height_in);  // ditch: negative
-    const Geometry g = obgeom(v, ob, slope, {o.ditch_bottom_check, o.angle_snap});
+    Geometry g = obgeom(v, ob, slope, {o.ditch_bottom_check, o.angle_snap});
+    if (o.refined_step_in > 0.0) g.step_in = std::min(g.step_in, o.refined_step_in);  // sampling "refined"
     if (g.flat) out.flag = RowFlag::flat;
     out.step_in = g.step_in;
 

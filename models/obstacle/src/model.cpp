@@ -110,6 +110,10 @@ std::vector<ParameterDecl> make_parameters() {
         number("options.moveb_dmax", "in").by_default(100.0).above(0).doc("MOVEB solver step bound DMAX (U13)"),
         boolean("options.ditch_bottom_check").by_default(false).doc("E2: let case D1 fall through to D2 when the wheel would sink below the ditch bottom"),
         boolean("options.angle_snap").by_default(true).doc("U4: the listing's angle snaps (1e-3, 1e-2 rad)"),
+        string("options.sampling").by_default("legacy").one_of({"legacy", "refined"})
+            .doc("legacy: OBS78B's STEP (49 % of the shortest hub element, >= 1 in); refined: STEP <= refined_step_in "
+                 "with |dCG| = STEP, fine enough for CLRMIN and FOOMAX to converge"),
+        number("options.refined_step_in", "in").by_default(0.03125).above(0).doc("largest STEP of sampling \"refined\""),
         string("options.spridler_profile").by_default("support").one_of({"support", "own"}).doc("U17: hub profile of a substituted spridler: support (listing) or own"),
     };
     for (const std::string base : {"vehicle.supports[]", "vehicle.trailer.support"})

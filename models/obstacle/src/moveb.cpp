@@ -91,7 +91,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     MovebMemo& m = memo ? *memo : local;
     Elevat el{v, g, options, m};
     el.step = g.step_in;
-    el.euclidean_step = options.tolerance == ToleranceMode::tight;
+    el.euclidean_step = options.tolerance == ToleranceMode::tight || options.refined_step_in > 0.0;
     el.x_prev = s.x_cg[0];
     el.z_prev = s.z_cg[0];
     const double pitch_prev = s.pitch[0];

@@ -110,7 +110,7 @@ Options parse_options(const InputView& root) {
     auto in = root.optional_object("options");
     if (!in) return o;
     in->only({"tolerance", "raf", "clrmin_start_in", "moveb_dmax", "ditch_bottom_check", "angle_snap",
-              "spridler_profile"});
+              "spridler_profile", "sampling", "refined_step_in"});
     if (in->has("tolerance"))
         o.tolerance = in->choice("tolerance", {"legacy", "tight"}) == "tight" ? ToleranceMode::tight : ToleranceMode::legacy;
     o.raf = in->number_or("raf", o.raf, between(0.0, 2.0));
@@ -121,6 +121,8 @@ Options parse_options(const InputView& root) {
     if (in->has("spridler_profile"))
         o.spridler_on_support_profile = in->choice("spridler_profile", {"support", "own"}) == "support";
     if (o.tolerance == ToleranceMode::tight) o.wheel2_halvings = 50;
+    const double refined_step = in->number_or("refined_step_in", 0.03125, positive());
+    if (in->has("sampling") && in->choice("sampling", {"legacy", "refined"}) == "refined") o.refined_step_in = refined_step;
     return o;
 }
 

@@ -23,3 +23,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/table/CMakeLists.txt)
 endif()
 
 obstacle_test(obstacle_solver_outcomes_test models solver_outcomes_test.cpp)
+
+obstacle_test(obstacle_sampling_test models sampling_test.cpp)

@@ -100,6 +100,17 @@ TEST(AppendixD, M151LegibleRows) {
     EXPECT_GE(t.foomax, 9);
 }
 
+// Sampling "refined" (STEP 1/32 in, |dCG| = STEP, tight): the converged crossing of the same
+// vehicle. Its agreement is a measurement (README.md "What the legacy table hides"), not a target.
+TEST(AppendixD, M151LegibleRowsRefined) {
+    so::Options refined;
+    refined.tolerance = so::ToleranceMode::tight;
+    refined.wheel2_halvings = 50;
+    refined.refined_step_in = 0.03125;
+    const Agreement r = compare(refined, "refined sampling (tight)");
+    EXPECT_EQ(r.rows, 25);
+}
+
 // Statics bound with zero rolling resistance. Every wheel contact lies on the hub profile, whose
 // slope is within +-A of the ground (A = the face angle |180 - OBAA|). With one traction
 // coefficient for all wheels, sum Fx = 0 and sum Fz = W give FSUM / W = Sn S / (C^2 + Sn^2)

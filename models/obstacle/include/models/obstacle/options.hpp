@@ -18,6 +18,8 @@ struct Options {
     bool spridler_on_support_profile = true;  // U17: substituted spridler rides hub profile K=1/2
     int wheel2_halvings = 10;        // U16: bisection steps in WHEEL2 on arcs (tight mode: 50)
     int max_positions = 200000;      // E3: cap on the number of positions per obstacle
+    // sampling "refined": STEP = min(OBGEOM's STEP, this) and |dCG| = STEP (0: the listing's STEP rule)
+    double refined_step_in = 0.0;
     double stall_min_gain_steps = 0.1;  // stall: the CG's reach must grow by 0.1 STEP per 50 positions
     int max_state_passes = 20;       // cap on MOVEB's bogie/spridler re-solve passes (U17 termination)
 };
