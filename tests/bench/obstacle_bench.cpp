@@ -15,7 +15,7 @@ nlohmann::json vehicle(const std::string& name) {
     return nlohmann::json::parse(in);
 }
 
-void table(benchmark::State& state, const std::string& name, const char* tolerance) {
+void table(benchmark::State& state, const std::string& name, const char* tolerance, const char* sampling = "legacy") {
     const auto model = sweep::models::make_obstacle_model();
     const nlohmann::json v = vehicle(name);
     std::vector<nlohmann::json> inputs;
@@ -24,7 +24,7 @@ void table(benchmark::State& state, const std::string& name, const char* toleran
             for (double h : {3.15, 15.75, 33.46})
                 inputs.push_back({{"vehicle", v},
                                   {"obstacle", {{"height_in", h}, {"approach_angle_deg", a}, {"width_in", w}}},
-                                  {"options", {{"tolerance", tolerance}}}});
+                                  {"options", {{"tolerance", tolerance}, {"sampling", sampling}}}});
     const sweep::RunContext context;
     for (auto _ : state) {
         double sum = 0.0;
@@ -40,9 +40,11 @@ void table(benchmark::State& state, const std::string& name, const char* toleran
 void BM_M151Table72Legacy(benchmark::State& state) { table(state, "m151", "legacy"); }
 void BM_M151Table72Tight(benchmark::State& state) { table(state, "m151", "tight"); }
 void BM_M60A1Table72Legacy(benchmark::State& state) { table(state, "m60a1", "legacy"); }
+void BM_M151Table72Refined(benchmark::State& state) { table(state, "m151", "tight", "refined"); }
 
 }  // namespace
 
 BENCHMARK(BM_M151Table72Legacy)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_M151Table72Tight)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_M60A1Table72Legacy)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_M151Table72Refined)->Unit(benchmark::kMillisecond);

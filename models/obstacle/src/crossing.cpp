@@ -66,8 +66,9 @@ std::string stall_message(const State& s, const Options& o, double step, int ilo
             s.x_cg[0], o.stall_min_gain_steps * step, o.stall_min_gain_steps, iloc - int(ProgressWatch::window) + 1,
             iloc, s.x_wheel[0][0], exit_x, ssqm);
     if (o.tolerance == ToleranceMode::tight)
-        return where + "; the tight step |dCG| = STEP is met by stepping back and forth here: options.tolerance "
-                       "\"legacy\" (the listing's forward root dx = sqrt|STEP^2 - dz^2|) may complete it";
+        return where + "; the tight step |dCG| = STEP is met by stepping back and forth here (no sure remedy: "
+                       "options.tolerance \"legacy\", the listing's forward root dx = sqrt|STEP^2 - dz^2|, rules "
+                       "that out and completes some such rows)";
     return where + "; MOVEB finds no position STEP further on (no remedy known: check the CG height and the "
                    "bottom profile against the obstacle)";
 }
