@@ -78,6 +78,26 @@ bool finite_state(const State& s) {
            std::isfinite(s.x_hitch) && std::isfinite(s.z_hitch);
 }
 
+// Flag 3: the listing's solver failures (D18, U14) and the port's state-pass cap, with the message.
+void mark_solver_failure(CrossingResult& out, const Options& o, int iloc) {
+    if (out.moveb_aborted || out.forces_failures > 0 || out.moveb_state_failures > 0) {
+        out.flag = RowFlag::solver_failure;
+        if (out.moveb_aborted)
+            out.message = fmt("MOVEB could not place the vehicle: SSQM = %.4g in^2 > %.4g after position %.0f",
+                              out.max_moveb_ssq, o.moveb_abort_ssq, double(iloc)) +
+                          (out.aborted_after_spridler && o.tolerance == ToleranceMode::tight
+                               ? " (after a spridler substitution: the tight step |dCG| = STEP cannot follow the "
+                                 "CG jump the spridler needs; options.tolerance \"legacy\" lets the CG jump)"
+                               : "");
+        else if (out.forces_failures > 0)
+            out.message = fmt("EQSOL CANNOT SOLVE FORCE & MOMENT EQS. at %.0f positions (max sum f^2 = %.4g lb^2)",
+                              double(out.forces_failures), out.max_forces_ssq);
+        else
+            out.message = fmt("MOVEB bogie/spridler states did not settle within %.0f re-solves at %.0f positions",
+                              double(o.max_state_passes), double(out.moveb_state_failures));
+    }
+}
+
 }  // namespace
 
 CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& obstacle_in, double grade_percent,
@@ -202,22 +222,7 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
 
     out.positions = iloc;
     out.foo_lb = foo_sum / iloc;
-    if (out.moveb_aborted || out.forces_failures > 0 || out.moveb_state_failures > 0) {
-        out.flag = RowFlag::solver_failure;
-        if (out.moveb_aborted)
-            out.message = fmt("MOVEB could not place the vehicle: SSQM = %.4g in^2 > %.4g after position %.0f",
-                              out.max_moveb_ssq, o.moveb_abort_ssq, double(iloc)) +
-                          (out.aborted_after_spridler && o.tolerance == ToleranceMode::tight
-                               ? " (after a spridler substitution: the tight step |dCG| = STEP cannot follow the "
-                                 "CG jump the spridler needs; options.tolerance \"legacy\" lets the CG jump)"
-                               : "");
-        else if (out.forces_failures > 0)
-            out.message = fmt("EQSOL CANNOT SOLVE FORCE & MOMENT EQS. at %.0f positions (max sum f^2 = %.4g lb^2)",
-                              double(out.forces_failures), out.max_forces_ssq);
-        else
-            out.message = fmt("MOVEB bogie/spridler states did not settle within %.0f re-solves at %.0f positions",
-                              double(o.max_state_passes), double(out.moveb_state_failures));
-    }
+    mark_solver_failure(out, o, iloc);
     return out;
 }
 
