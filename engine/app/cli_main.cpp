@@ -53,16 +53,16 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
         std::cerr << "sweep: " << printable(e.what()) << " (see sweep --help)\n";
         return Exit::bad_input;
     } catch (const FileInputError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
+        std::cerr << "sweep: " << printable(e.what(), true) << '\n';
         return Exit::bad_input;
     } catch (const InputError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
+        std::cerr << "sweep: " << printable(e.what(), true) << '\n';
         return Exit::bad_input;
     } catch (const OutputError& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
+        std::cerr << "sweep: " << printable(e.what(), true) << '\n';
         return Exit::bad_input;
     } catch (const std::exception& e) {
-        std::cerr << "sweep: " << printable(e.what()) << '\n';
+        std::cerr << "sweep: " << printable(e.what(), true) << '\n';
         return Exit::bad_input;
     }
     return context.exit_code;

@@ -9,12 +9,16 @@
 
 namespace sweep::cli {
 
-inline std::string printable(std::string_view text) {
+// `keep_newlines`: for sweep's own multi-line messages (a list of cells, say); a newline cannot
+// move the cursor back or recolour anything, it only starts a line.
+inline std::string printable(std::string_view text, bool keep_newlines = false) {
     std::string out;
     out.reserve(text.size());
     for (const char c : text) {
         const auto byte = static_cast<unsigned char>(c);
         if (byte >= 0x20 && byte != 0x7f) {
+            out += c;
+        } else if (c == '\n' && keep_newlines) {
             out += c;
         } else if (c == '\n') {
             out += "\\n";
