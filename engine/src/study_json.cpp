@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "json_limits.hpp"
 #include "sweep/error.hpp"
 #include "sweep/hash.hpp"
 #include "sweep/input.hpp"
@@ -25,20 +26,18 @@ constexpr std::uint64_t max_axis_values = 100'000'000;
 // `as_written` is the $ref text when the file is referenced (errors quote what the user wrote).
 std::string read_text(const fs::path& file, const fs::path& cited_by, const std::string& pointer,
                       const std::string& as_written = "") {
-    std::ifstream in(file, std::ios::binary);
-    if (!in || fs::is_directory(file)) {
+    std::string text;
+    if (!json_limits::read_bounded(file, text)) {
         if (cited_by.empty()) throw FileInputError(file.string(), "", "cannot open the file (does it exist?)");
         throw FileInputError(cited_by.string(), pointer,
                              "cannot open $ref file \"" + as_written + "\" (paths are relative to the citing file)");
     }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
+    return text;
 }
 
 json parse_text(const std::string& text, const fs::path& file) {
     try {
-        return json::parse(text);
+        return json_limits::parse_bounded(text, file);
     } catch (const json::parse_error& e) {
         // nlohmann reports a byte offset; users want line and column.
         std::size_t line = 1, column = 1;
@@ -62,7 +61,28 @@ struct RefContext {
     std::vector<RefOrigin>& origins;
     fs::path root;                // the study's folder (canonical)
     bool allow_outside;
+    std::size_t inlines = 0;      // $refs inlined so far (a file cited twice counts twice)
+    std::uintmax_t bytes = 0;     // their files' bytes together
 };
+
+// Reads the $ref's file within the study's budget: a few kB of files citing each other twice
+// would otherwise expand to millions of nodes (2^16 copies at the depth limit).
+std::string read_ref(const fs::path& target, const fs::path& file, const std::string& pointer, const std::string& as_written,
+                     RefContext& ctx) {
+    using namespace json_limits;
+    if (++ctx.inlines > max_ref_inlines) {
+        throw FileInputError(file.string(), pointer, "more than " + std::to_string(max_ref_inlines) +
+                                                         " $ref files inlined (the limit for one study; a file cited twice counts twice)");
+    }
+    std::string text = read_text(target, file, pointer, as_written);
+    ctx.bytes += text.size();
+    if (ctx.bytes > max_ref_bytes) {
+        throw FileInputError(file.string(), pointer, "the $ref files inlined add up to more than " +
+                                                         std::to_string(max_ref_bytes >> 20) + " MiB (" + std::to_string(max_ref_bytes) +
+                                                         " bytes, the limit for one study)");
+    }
+    return text;
+}
 
 bool inside(const fs::path& path, const fs::path& root) {
     const auto rel = path.lexically_relative(root);
@@ -92,7 +112,7 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
             }
             json patch = node;
             patch.erase("$ref");
-            json content = parse_text(read_text(target, file, pointer + "/$ref", ref->get<std::string>()), target);
+            json content = parse_text(read_ref(target, file, pointer + "/$ref", ref->get<std::string>(), ctx), target);
             ctx.chain.push_back(identity);
             ctx.origins.push_back({absolute, target, patch});
             inline_refs(content, target, "", absolute, ctx);
@@ -109,9 +129,12 @@ void inline_refs(json& node, const fs::path& file, const std::string& pointer, c
             return;
         }
         for (auto& [key, value] : node.items()) {
+            json_limits::check_string(key, file, pointer, "a key");
             const std::string token = "/" + escape_pointer_token(key);
             inline_refs(value, file, pointer + token, absolute + token, ctx);
         }
+    } else if (node.is_string()) {
+        json_limits::check_string(node.get_ref<const std::string&>(), file, pointer, "a string");
     } else if (node.is_array()) {
         for (std::size_t i = 0; i < node.size(); ++i) {
             const std::string token = "/" + std::to_string(i);
