@@ -1,14 +1,25 @@
 #include "h5.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <mutex>
 #include <limits>
 #include <optional>
 
 namespace sweep::h5 {
+namespace {
+
+// HDF5's own error stack is silenced; the one cause a user can act on, a full disk, is still in
+// errno from the write that failed (an ENOSPC left over from elsewhere is as good as impossible).
+std::string failed(const std::string& what) {
+    const bool full = errno == ENOSPC || errno == EDQUOT;
+    return "HDF5: " + what + " failed" + (full ? " (no space left on the device)" : "");
+}
+
+}  // namespace
 
 Handle::Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer) {
-    if (id < 0) throw OutputError("HDF5: " + what + " failed");
+    if (id < 0) throw OutputError(failed(what));
 }
 
 Handle::~Handle() {
@@ -36,8 +47,15 @@ void Handle::close() {
 }
 
 void check(herr_t status, const std::string& what) {
-    if (status < 0) throw OutputError("HDF5: " + what + " failed");
+    if (status < 0) throw OutputError(failed(what));
 }
+
+// No HDF5 exit handler: after a failed write (a full disk) it closed the ids still open at exit
+// and crashed (SIGSEGV) on the half-written file, after the error had been reported. Every
+// handle is closed by its RAII owner, and the output of a failed command is removed, so there
+// is nothing left for the handler to do. H5dont_atexit must precede every other HDF5 call:
+// hence a static initializer, before main.
+[[maybe_unused]] const bool no_hdf5_exit_handler = [] { return H5dont_atexit() >= 0; }();
 
 void silence_errors() {
     static std::once_flag once;
