@@ -107,6 +107,7 @@ void File::close() {
 
 File File::open_read(const std::string& path) {
     silence_errors();
+    check_not_damaged(path);
     File file;
     file.path_ = path;
     const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -146,7 +147,10 @@ std::vector<std::string> member_names(hid_t group, const std::string& file) {
         static_cast<std::vector<std::string>*>(out)->emplace_back(name);
         return 0;
     };
-    check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &position, collect, &names), file + ": listing a group");
+    // Native order, sorted here: HDF5's sorted iteration builds and frees a link table, and on a
+    // corrupt dense group that free is of a garbage pointer (tests/data/fuzz/README.md).
+    check(H5Literate(group, H5_INDEX_NAME, H5_ITER_NATIVE, &position, collect, &names), file + ": listing a group");
+    std::sort(names.begin(), names.end());  // strcmp's order, as H5_ITER_INC gave
     return names;
 }
 

@@ -60,6 +60,16 @@ private:
     Handle handle_;
 };
 
+// Throws OutputError when the HDF5 library crashes or hangs reading the file (h5_vet.cpp): a
+// forked child reads it all first. open_read calls it; each version of a file is checked once.
+void check_not_damaged(const std::string& path);
+// Seconds the child may take besides one a MiB of file (30 by default; the fuzz target uses less).
+void set_damage_check_timeout(double base_seconds);
+// What the child runs first: the results readers (h5_reader.cpp registers them), so that it
+// takes the paths through HDF5 the commands will take, in the same order, before its own walk.
+using DamageCheckReaders = void (*)(const std::string& path);
+void set_damage_check_readers(DamageCheckReaders readers);
+
 Handle create_group(hid_t parent, const std::string& name, const std::string& file);
 Handle open_group(hid_t parent, const std::string& name, const std::string& file);
 bool exists(hid_t parent, const std::string& path);

@@ -7,6 +7,7 @@
 #include "h5.hpp"
 #include "layout.hpp"
 #include "sweep/results.hpp"
+#include "sweep/study_io.hpp"
 
 namespace sweep {
 namespace fs = std::filesystem;
@@ -48,6 +49,17 @@ std::string csv_escape(const std::string& s) {
     }
     return out + "\"";
 }
+
+// The damage check's child reads a file the ways the commands do (errors are theirs to report).
+void read_like_the_commands(const std::string& path) {
+    try { static_cast<void>(read_summary(path)); } catch (const std::exception&) {}
+    try { static_cast<void>(read_table(path)); } catch (const std::exception&) {}
+    try { static_cast<void>(study_from_results(path)); } catch (const std::exception&) {}
+}
+[[maybe_unused]] const bool readers_registered = [] {
+    h5::set_damage_check_readers(read_like_the_commands);
+    return true;
+}();
 
 }  // namespace
 

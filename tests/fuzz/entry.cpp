@@ -13,6 +13,10 @@
 #include "sweep/study_io.hpp"
 #include "sweep/validate.hpp"
 
+namespace sweep::h5 {
+void set_damage_check_timeout(double base_seconds);  // engine/src/h5.hpp (private to the engine, and it needs hdf5.h)
+}
+
 namespace sweep::fuzz {
 namespace fs = std::filesystem;
 namespace {
@@ -88,6 +92,9 @@ Outcome importer(const std::string& name, std::string_view bytes) {
 }
 
 Outcome results(std::string_view bytes) {
+    // A file that hangs HDF5 is reported damaged after 2 s, within the fuzzer's -timeout=10.
+    static const bool short_timeout = [] { h5::set_damage_check_timeout(2.0); return true; }();
+    static_cast<void>(short_timeout);
     static const Scratch scratch(".h5");
     const auto& path = scratch.write(bytes);
     return guarded(
