@@ -26,6 +26,15 @@ class StudyLimits(TempDirTest):
         self.check("deep.json", "sweep: deep.json: line 1, column 107: arrays and objects nested deeper than 64 levels "
                                 "(the limit for a study or $ref file)\n")
 
+    def test_sixty_four_levels_are_allowed(self):
+        # the study object, base and 62 arrays: 64 levels parse; the value is then the wrong type
+        with open(self.path("deep64.json"), "w") as f:
+            f.write('{"model": "oscillator", "base": {"mass_kg": ' + "[" * 62 + "]" * 62 + "}}")
+        r = run(["validate", "deep64.json"], cwd=self.dir)
+        self.assertEqual(r.returncode, 2)
+        self.assertNotIn("nested deeper", r.stderr)
+        self.assertEqual(r.stderr, "sweep: deep64.json: /base/mass_kg: expected a number for \"mass_kg\", got an array\n")
+
     def test_chained_refs_stop_at_the_inline_limit(self):
         # 1.4 kB: 12 files, each citing the next four times, 4^11 copies unbounded; the expansion
         # (depth first) stops at the 1001st $ref, having read 1000 files of at most 124 bytes.
