@@ -188,16 +188,31 @@ bool finished_cleanly(pid_t child, std::chrono::duration<double> timeout, bool& 
 void set_damage_check_timeout(double base_seconds) { base_timeout_s = base_seconds; }
 void set_damage_check_readers(DamageCheckReaders readers) { registered_readers = readers; }
 
+namespace {
+
+// Each version of a file once per process (merge and resume open a part more than once), and never
+// one this process wrote itself (its journal batches and results file).
+using Version = std::tuple<dev_t, ino_t, off_t, long, long>;  // the file, whatever the name used
+std::mutex checked_mutex;
+std::set<Version> checked;
+
+Version version_of(const struct stat& st) { return {st.st_dev, st.st_ino, st.st_size, st.st_mtim.tv_sec, st.st_mtim.tv_nsec}; }
+
+}  // namespace
+
+void trust_written_file(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return;
+    std::lock_guard lock(checked_mutex);
+    checked.insert(version_of(st));
+}
+
 void check_not_damaged(const std::string& path) {
     if (in_child) return;
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) return;  // H5Fopen reports a missing file in its own words
-    // Each version of a file once per process (merge and resume open a part more than once).
-    using Version = std::tuple<std::string, dev_t, ino_t, off_t, long, long>;
-    static std::mutex mutex;
-    static std::set<Version> checked;
-    const Version version{path, st.st_dev, st.st_ino, st.st_size, st.st_mtim.tv_sec, st.st_mtim.tv_nsec};
-    std::lock_guard lock(mutex);
+    const Version version = version_of(st);
+    std::lock_guard lock(checked_mutex);
     if (checked.count(version)) return;
     const pid_t child = ::fork();
     if (child < 0) return;  // cannot guard: read as before

@@ -211,6 +211,7 @@ void AtomicFile::commit() {
     if (ec) throw OutputError(path_.string() + ": cannot move the finished file into place: " + ec.message());
     fsync_path(path_.has_parent_path() ? path_.parent_path() : fs::path("."));
     committed_ = true;
+    h5::trust_written_file(path_.string());  // written whole by this process: reading it back needs no damage check
 }
 
 }  // namespace sweep::layout
