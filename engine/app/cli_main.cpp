@@ -2,6 +2,8 @@
 
 #include <malloc.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cli.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
@@ -27,7 +29,11 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     mallopt(M_MMAP_THRESHOLD, 8 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     Context context{registry, {}};
-    for (int i = 0; i < argc; ++i) context.command_line += (i ? " " : "") + std::string(argv[i]);
+    // Provenance is JSON and HDF5 text: bytes that are not UTF-8 (a path may hold any) become U+FFFD.
+    auto utf8 = [](const std::string& s) {
+        return nlohmann::json::parse(nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)).get<std::string>();
+    };
+    for (int i = 0; i < argc; ++i) context.command_line += (i ? " " : "") + utf8(argv[i]);
 
     CLI::App app{"sweep: parallel parametric sweeps of the OBS78B obstacle, DYMOL and train action models"};
     app.require_subcommand(1);

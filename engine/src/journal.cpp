@@ -22,7 +22,7 @@ void write_json_atomically(const fs::path& path, const json& value) {
     layout::AtomicFile atomic(path);
     {
         std::ofstream out(atomic.temp());
-        out << value.dump(2) << '\n';
+        out << value.dump(2, ' ', false, json::error_handler_t::replace) << '\n';  // paths may be any bytes
         if (!out) throw OutputError(path.string() + ": cannot write");
     }
     atomic.commit();
