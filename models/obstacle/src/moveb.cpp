@@ -91,7 +91,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     MovebMemo& m = memo ? *memo : local;
     Elevat el{v, g, options, m};
     el.step = g.step_in;
-    el.euclidean_step = options.tolerance == ToleranceMode::tight;
+    el.euclidean_step = options.tolerance == ToleranceMode::tight || options.refined_step_in > 0.0;
     el.x_prev = s.x_cg[0];
     el.z_prev = s.z_cg[0];
     const double pitch_prev = s.pitch[0];
@@ -160,6 +160,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     }
     s.nw[0] = el.nw[0];
     s.nw[1] = el.nw[1];
+    out.spridler_substituted = el.nw[0] == BogieState::spridler || el.nw[1] == BogieState::spridler;
 
     // surface angles under the loaded wheels (WHEEL1 with the IH left by ELEVAT)
     for (int i = 0; i < 2; ++i) {
