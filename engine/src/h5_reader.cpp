@@ -73,7 +73,11 @@ ResultsSummary read_summary(const fs::path& path) {
         h5::Handle study = h5::open_group(o.file.id(), "study", path.string());
         h5::Handle text = open_dataset(study.id(), "json", path.string() + ": /study/json");
         const auto strings = h5::read_strings(text.id(), path.string() + ": /study/json");
-        s.study = json::parse(strings.empty() ? "{}" : strings.front());
+        try {
+            s.study = json::parse(strings.empty() ? "{}" : strings.front());
+        } catch (const json::exception& e) {
+            throw OutputError(path.string() + ": /study/json is not JSON, the file is damaged (" + e.what() + ")");
+        }
         s.study_sha256 = h5::read_attr_string(study.id(), "sha256");
         s.model = h5::read_attr_string(study.id(), "model");
         s.model_version = h5::read_attr_string(study.id(), "model_version");
