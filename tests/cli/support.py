@@ -22,6 +22,12 @@ def run(args, binary=TESTBIN, cwd=None, check=None):
     return result
 
 
+def has_model(name, binary=SWEEP):
+    """Whether the binary was built with the model (the TSan build has only the test model)."""
+    r = subprocess.run([binary, "models"], capture_output=True, text=True, timeout=60)
+    return any(line.split()[:1] == [name] for line in r.stdout.splitlines())
+
+
 class TempDirTest(unittest.TestCase):
     def setUp(self):
         self._tmp = tempfile.TemporaryDirectory(prefix="sweep-cli-")

@@ -18,7 +18,7 @@ import unittest
 
 import h5py
 
-from support import SOURCE_DIR, SWEEP, TESTBIN, TempDirTest, run
+from support import SOURCE_DIR, SWEEP, TESTBIN, TempDirTest, has_model, run
 from test_engine_cli import GRID, data_columns
 
 
@@ -232,6 +232,7 @@ class ResumeChecksTheRunIdentity(TempDirTest):
         _, stderr = process.communicate(timeout=60)
         self.assertEqual(process.returncode, 3, stderr)
 
+    @unittest.skipUnless(has_model("dymol"), "this build has no dymol model (the TSan build has only the test model)")
     def test_a_complete_file_of_another_study_or_model_is_not_resumed(self):
         grid = slow_study(runs=4, sleep_s=0.0)
         a = self.write_study("a.json", grid)
@@ -288,6 +289,7 @@ class ResumeChecksTheRunIdentity(TempDirTest):
         self.assertEqual(r.stderr, f"sweep: {out}: complete already: nothing to resume (20 runs: 18 ok, 0 flagged, 2 failed, 0 not run)\n")
 
 
+@unittest.skipUnless(has_model("dymol"), "this build has no dymol model (the TSan build has only the test model)")
 class InputFilesAreInTheIdentity(TempDirTest):
     """DYMOL's measured profile (profile.measured.file), named relative to the working directory."""
 
