@@ -76,7 +76,7 @@ def number(value):
     return {"true": "yes", "false": "no"}.get(value, str(value))
 
 
-STATUS_NAMES = {0: "ok", 1: "failed", 2: "not run", 3: "flagged"}
+STATUS_NAMES = sweep_results.STATUS_NAMES
 
 
 def failed_note(df):

@@ -15,6 +15,15 @@ namespace fs = std::filesystem;
 namespace {
 const char* k_study = R"({"model": "oscillator", "base": {"fail_above_stiffness": 650, "modes": 2},
     "axes": [{"param": "mass_kg", "values": [0.5, 1, 2]}, {"param": "stiffness_n_per_m", "range": {"start": 100, "stop": 800, "step": 100}}]})";
+
+// Every run of the study on two threads, collected in memory.
+sweep::RunnerSummary run_all(const sweep::Study& study, const sweep::Model& model, const sweep::RunPlan& plan,
+                             std::vector<sweep::RunRecord>& records, sweep::RunnerOptions& options) {
+    options.threads = 2;
+    options.selection = {plan.run_count(), 0, 1};
+    options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
+    return sweep::run_study(study, model, plan, options);
+}
 }
 
 TEST(Runner, ExecuteRunCapturesExceptions) {
@@ -48,10 +57,7 @@ TEST(Runner, StudyCompletesAroundFailures) {
     const fs::path out = fs::temp_directory_path() / ("sweep-runner-" + std::to_string(::getpid()) + ".h5");
     std::vector<sweep::RunRecord> records;
     sweep::RunnerOptions options;
-    options.threads = 2;
-    options.selection = {plan.run_count(), 0, 1};
-    options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
-    const auto summary = sweep::run_study(study, *model, plan, options);
+    const auto summary = run_all(study, *model, plan, records, options);
     sweep::write_part(out, {study, *model, plan, options.selection}, std::move(records), {}, true);
     EXPECT_EQ(summary.failed, 6u);  // k = 700, 800 for each of 3 masses
     EXPECT_EQ(summary.ok, 18u);
@@ -89,10 +95,7 @@ TEST(Runner, FlaggedRunsAreCountedApart) {
     const auto plan = sweep::validate_study(study, *model);
     std::vector<sweep::RunRecord> records;
     sweep::RunnerOptions options;
-    options.threads = 2;
-    options.selection = {plan.run_count(), 0, 1};
-    options.sink = [&](sweep::RunRecord&& r) { records.push_back(std::move(r)); };
-    const auto summary = sweep::run_study(study, *model, plan, options);
+    const auto summary = run_all(study, *model, plan, records, options);
     EXPECT_EQ(summary.ok, 2u);
     EXPECT_EQ(summary.flagged, 2u);
     EXPECT_EQ(summary.failed, 0u);
