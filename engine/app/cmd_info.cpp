@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "parts_summary.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/journal.hpp"
@@ -81,8 +82,13 @@ void info(const std::string& path, bool failures) {
               << " flagged, " << s.failed << " failed, " << s.not_run << " not run\n";
     const auto& p = s.provenance;
     auto attr = [&](const char* key) { return p.contains(key) ? (p[key].is_string() ? p[key].get<std::string>() : p[key].dump()) : std::string("?"); };
-    std::cout << "provenance " << attr("user") << "@" << attr("host") << ", " << attr("started_utc") << " .. " << attr("finished_utc")
-              << ", " << attr("wall_s") << " s on " << attr("threads") << " threads, shard " << attr("shard") << '\n';
+    if (s.parts.empty()) {
+        std::cout << "provenance " << attr("user") << "@" << attr("host") << ", " << attr("started_utc") << " .. " << attr("finished_utc")
+                  << ", " << attr("wall_s") << " s on " << attr("threads") << " threads, shard " << attr("shard") << '\n';
+    } else {  // a merged file: the runs were computed by its parts
+        std::cout << "provenance merged by " << attr("user") << "@" << attr("host") << " at " << attr("started_utc") << '\n';
+        std::cout << "parts      " << parts_summary(s.parts) << '\n';
+    }
     std::cout << "build      sweep " << attr("sweep_version") << " commit " << attr("git_commit")
               << (attr("git_dirty") == "1" ? " (dirty)" : "") << ", " << attr("compiler") << " " << attr("build_type") << '\n';
     std::cout << "command    " << printable(attr("command_line")) << '\n';

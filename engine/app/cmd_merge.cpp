@@ -1,5 +1,9 @@
-// sweep merge OUT.h5 PART.h5... [--force]: shard files of one study into one complete file.
+// sweep merge OUT.h5 PART... [--force]: shard files of one study into one complete file. A PART is
+// a results file, a folder (its *.h5 files) or @LIST (a file naming one part a line): a merge of
+// 10^4 parts needs no command line of 10^4 words.
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli.hpp"
@@ -37,6 +41,43 @@ void require_one_identity(const std::vector<fs::path>& parts) {
     }
 }
 
+// The *.h5 files directly in a folder, in name order (hidden ones, such as temporaries, left out).
+std::vector<fs::path> folder_parts(const fs::path& folder) {
+    std::vector<fs::path> parts;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        const std::string name = entry.path().filename().string();
+        if (name.front() != '.' && entry.path().extension() == ".h5" && entry.is_regular_file()) parts.push_back(entry.path());
+    }
+    std::sort(parts.begin(), parts.end());
+    if (parts.empty()) throw FileInputError(folder.string(), "", "holds no results files (*.h5) to merge");
+    return parts;
+}
+
+// One part a line; blank lines are skipped. Relative names are of the current folder, as on the command line.
+std::vector<fs::path> listed_parts(const fs::path& list) {
+    std::ifstream in(list);
+    if (!in) throw FileInputError(list.string(), "", "cannot read this list of parts");
+    std::vector<fs::path> parts;
+    for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (!line.empty()) parts.emplace_back(line);
+    }
+    if (parts.empty()) throw FileInputError(list.string(), "", "names no parts to merge");
+    return parts;
+}
+
+std::vector<fs::path> expand_parts(const std::vector<std::string>& args) {
+    std::vector<fs::path> parts;
+    for (const auto& arg : args) {
+        std::vector<fs::path> more;
+        if (arg.size() > 1 && arg.front() == '@') more = listed_parts(arg.substr(1));
+        else if (fs::is_directory(arg)) more = folder_parts(arg);
+        else more.emplace_back(arg);
+        parts.insert(parts.end(), more.begin(), more.end());
+    }
+    return parts;
+}
+
 }  // namespace
 
 void setup_merge(CLI::App& app, Context& context) {
@@ -49,11 +90,11 @@ void setup_merge(CLI::App& app, Context& context) {
     auto args = std::make_shared<Args>();
     auto* cmd = app.add_subcommand("merge", "combine shard files of one study into one file (every run exactly once)");
     cmd->add_option("out", args->out, "merged results file to write")->required();
-    cmd->add_option("parts", args->parts, "shard files")->required();
+    cmd->add_option("parts", args->parts, "shard files, folders of them (their *.h5 files) or @LIST (one part a line)")->required();
     cmd->add_flag("--force", args->force, "overwrite an existing output");
     cmd->add_flag("-q,--quiet", args->quiet, "no summary");
     cmd->callback([args, &context] {
-        std::vector<fs::path> parts(args->parts.begin(), args->parts.end());
+        const std::vector<fs::path> parts = expand_parts(args->parts);
         std::vector<CommandInput> inputs;
         for (const auto& part : parts) inputs.push_back({part, "a part being merged"});
         const fs::path out = check_output_path(args->out, inputs);

@@ -248,16 +248,17 @@ Handle create_column(hid_t parent, const std::string& name, Type type, std::uint
                   file + ": creating dataset " + name);
 }
 
-namespace {
-
 // Variable-length strings always go through HDF5's type conversion, which callocs a conversion
 // buffer of the transfer list's size per H5Dwrite/H5Dread (1 MiB by default): most of the cost of
-// writing a journal batch of a few hundred runs. 64 KiB converts 4096 strings per strip.
+// writing a journal batch of a few hundred runs, and of reading a part's /study/json in a merge of
+// a thousand parts. 64 KiB converts 4096 strings per strip.
 Handle string_transfer() {
     Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "string transfer properties");
     check(H5Pset_buffer(dxpl.id(), 64 * 1024, nullptr, nullptr), "string transfer buffer");
     return dxpl;
 }
+
+namespace {
 
 Handle select_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what) {
     Handle space(H5Dget_space(dataset), H5Sclose, what + ": dataspace");
@@ -323,7 +324,7 @@ void read_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t coun
     Handle file_space = select_rows(dataset, first, count, what);
     hsize_t n[1] = {count};
     Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
-    check(H5Dread(dataset, native(type), memory_space.id(), file_space.id(), H5P_DEFAULT, out), what + ": reading rows");
+    check(H5Dread(dataset, native(type), memory_space.id(), file_space.id(), string_transfer().id(), out), what + ": reading rows");
 }
 
 std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what) {
@@ -343,13 +344,13 @@ std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, st
 
 std::vector<double> read_doubles(hid_t dataset, const std::string& what) {
     std::vector<double> values(length(dataset));
-    if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what + ": reading");
+    if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, string_transfer().id(), values.data()), what + ": reading");
     return values;
 }
 
 std::vector<std::int64_t> read_int64(hid_t dataset, const std::string& what) {
     std::vector<std::int64_t> values(length(dataset));
-    if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what + ": reading");
+    if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, string_transfer().id(), values.data()), what + ": reading");
     return values;
 }
 
@@ -367,7 +368,7 @@ std::vector<std::string> read_strings(hid_t dataset, const std::string& what) {
     if (H5Tis_variable_str(file_type.id()) > 0) {
         std::vector<char*> pointers(n, nullptr);
         Handle type = string_type();
-        if (n) check(H5Dread(dataset, type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()), what + ": reading");
+        if (n) check(H5Dread(dataset, type.id(), H5S_ALL, H5S_ALL, string_transfer().id(), pointers.data()), what + ": reading");
         for (auto* p : pointers) out.emplace_back(p ? p : "");
         Handle space(H5Dget_space(dataset), H5Sclose, what + ": space");
         if (n) H5Dvlen_reclaim(type.id(), space.id(), H5P_DEFAULT, pointers.data());
@@ -376,7 +377,7 @@ std::vector<std::string> read_strings(hid_t dataset, const std::string& what) {
         std::vector<char> buffer(n * size);
         Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
         H5Tset_size(type.id(), size);
-        if (n) check(H5Dread(dataset, type.id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), what + ": reading");
+        if (n) check(H5Dread(dataset, type.id(), H5S_ALL, H5S_ALL, string_transfer().id(), buffer.data()), what + ": reading");
         for (std::size_t i = 0; i < n; ++i) {
             std::string s(buffer.data() + i * size, size);
             s.erase(std::find(s.begin(), s.end(), '\0'), s.end());

@@ -40,6 +40,9 @@ void silence_errors();  // no HDF5 error stack on stderr: we throw instead
 enum class Type { f64, i64, u64, i8, str };
 hid_t native(Type type);  // H5T_NATIVE_* (a string type is made per use)
 Handle string_type();     // variable-length UTF-8 string
+// A transfer list whose conversion buffer is 64 KiB: HDF5's default callocs 1 MiB for every read
+// or write that converts (strings, narrower integers).
+Handle string_transfer();
 
 // Small files are built in memory (HDF5's core driver) and written with one write at close():
 // the default driver's hundreds of small metadata writes were a third of the time to write a

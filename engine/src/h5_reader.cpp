@@ -1,5 +1,6 @@
 // Reading results files back: summaries for `sweep info`, numeric tables for model commands,
 // flat CSV for `sweep export`.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <ostream>
@@ -61,6 +62,22 @@ void read_like_the_commands(const std::string& path) {
     return true;
 }();
 
+// /provenance/parts/0, 1, ...: each merged part's provenance, in part order.
+json read_parts(hid_t provenance, const std::string& file) {
+    h5::Handle group = h5::open_group(provenance, "parts", file);
+    std::vector<std::pair<std::uint64_t, std::string>> names;
+    for (const auto& name : h5::member_names(group.id(), file)) {
+        if (!name.empty() && name.size() < 19 && name.find_first_not_of("0123456789") == std::string::npos) names.emplace_back(std::stoull(name), name);
+    }
+    std::sort(names.begin(), names.end());
+    json parts = json::array();
+    for (const auto& [k, name] : names) {
+        h5::Handle one = h5::open_group(group.id(), name, file);
+        parts.push_back(layout::read_attrs(one.id()));
+    }
+    return parts;
+}
+
 }  // namespace
 
 ResultsSummary read_summary(const fs::path& path) {
@@ -86,6 +103,7 @@ ResultsSummary read_summary(const fs::path& path) {
     if (h5::exists(o.file.id(), "provenance")) {
         h5::Handle prov = h5::open_group(o.file.id(), "provenance", path.string());
         s.provenance = layout::read_attrs(prov.id());
+        if (h5::exists(prov.id(), "parts")) s.parts = read_parts(prov.id(), path.string());
     }
     for (const auto& name : h5::member_names(o.runs.id(), path.string())) {
         h5::Handle d = open_dataset(o.runs.id(), name, path.string() + ": /runs/" + name);

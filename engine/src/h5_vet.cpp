@@ -87,6 +87,7 @@ void read_dataset(hid_t dataset) {
     const hid_t space = H5Dget_space(dataset);
     const int rank = space < 0 ? -1 : H5Sget_simple_extent_ndims(space);
     const hssize_t count = space < 0 ? -1 : H5Sget_simple_extent_npoints(space);
+    const Handle transfer = string_transfer();  // the readers' transfer list
     if (type >= 0 && rank == 1 && count > 0) {
         for (hssize_t first = 0; first < count; first += slab_elements) {
             const hsize_t start = static_cast<hsize_t>(first);
@@ -94,14 +95,14 @@ void read_dataset(hid_t dataset) {
             const hid_t memspace = H5Screate_simple(1, &rows, nullptr);
             if (H5Sselect_hyperslab(space, H5S_SELECT_SET, &start, nullptr, &rows, nullptr) >= 0) {
                 read_into_scratch(type, memspace, static_cast<hssize_t>(rows), [&](hid_t memtype, void* out) {
-                    return H5Dread(dataset, memtype, memspace, space, H5P_DEFAULT, out);
+                    return H5Dread(dataset, memtype, memspace, space, transfer.id(), out);
                 });
             }
             H5Sclose(memspace);
         }
     } else if (type >= 0 && count > 0 && count <= whole_read_limit) {
         read_into_scratch(type, space, count, [&](hid_t memtype, void* out) {
-            return H5Dread(dataset, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out);
+            return H5Dread(dataset, memtype, H5S_ALL, H5S_ALL, transfer.id(), out);
         });
     }
     if (space >= 0) H5Sclose(space);
@@ -153,8 +154,10 @@ void read_object(hid_t object, Walk& walk) {
     }
     if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback([] { ::_exit(1); });
     in_child = true;
-    if (registered_readers) registered_readers(path);
+    // Held open while the readers run: their opens of the file share this one's state instead of
+    // building HDF5's half-MiB metadata cache again each (a merge checks thousands of parts).
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (registered_readers) registered_readers(path);
     if (file >= 0) {
         Walk walk;
         read_object(file, walk);

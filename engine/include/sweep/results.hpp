@@ -107,6 +107,7 @@ struct ResultsSummary {
     std::uint64_t run_count = 0;      // of the study
     std::uint64_t rows = 0;           // in this file
     nlohmann::json provenance;        // every /provenance attribute
+    nlohmann::json parts = nlohmann::json::array();  // a merged file's /provenance/parts/<k> attributes, k = 0, 1, ...
     std::vector<ColumnInfo> columns;
     std::uint64_t ok = 0, failed = 0, not_run = 0, flagged = 0;
 };
