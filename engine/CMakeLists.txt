@@ -30,7 +30,7 @@ add_custom_target(sweep_build_info
 # sweep_engine: studies, plans, validation, the runner and the results files. Knows no model.
 add_library(sweep_engine STATIC
   src/json_path.cpp src/axes.cpp src/study_json.cpp src/json_limits.cpp src/hash.cpp src/validate.cpp
-  src/h5.cpp src/h5_vet.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/assemble_scan.cpp src/spool.cpp src/journal.cpp src/h5_reader.cpp
+  src/h5.cpp src/h5_vet.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/assemble_scan.cpp src/spool.cpp src/size_estimate.cpp src/journal.cpp src/h5_reader.cpp
   src/study_io.cpp src/sampling.cpp src/runner.cpp src/provenance.cpp
   src/identity.cpp src/output_lock.cpp src/output_path.cpp src/study_run.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)

@@ -53,14 +53,17 @@ std::vector<fs::path> folder_parts(const fs::path& folder) {
     return parts;
 }
 
-// One part a line; blank lines are skipped. Relative names are of the current folder, as on the command line.
+// One part a line; blank lines are skipped. Relative names are of the list's folder: a list
+// written beside its parts stays right wherever the merge runs.
 std::vector<fs::path> listed_parts(const fs::path& list) {
     std::ifstream in(list);
     if (!in) throw FileInputError(list.string(), "", "cannot read this list of parts");
     std::vector<fs::path> parts;
     for (std::string line; std::getline(in, line);) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (!line.empty()) parts.emplace_back(line);
+        if (line.empty()) continue;
+        const fs::path part(line);
+        parts.push_back(part.is_relative() ? list.parent_path() / part : part);
     }
     if (parts.empty()) throw FileInputError(list.string(), "", "names no parts to merge");
     return parts;
@@ -104,6 +107,7 @@ void setup_merge(CLI::App& app, Context& context) {
         if (fs::exists(out) && !args->force) {
             throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
         }
+        check_not_damaged(parts);
         require_one_identity(parts);
         Study study = study_from_results(parts.front());
         const auto model = resolve_model(study, context.registry);

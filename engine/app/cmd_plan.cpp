@@ -54,7 +54,7 @@ void plan(const PlanArgs& args, Context& context) {
         }
         runs.push_back({{"run_id", id}, {"values", point}});
     }
-    const auto bytes = estimate_output_bytes(*model, run_plan);
+    const auto bytes = estimate_output_bytes(*model, run_plan, study.want_series);
 
     if (args.format == "json") {
         std::cout << json{{"study", study.name},     {"model", std::string(model->name())}, {"run_count", run_plan.run_count()},
@@ -77,7 +77,8 @@ void plan(const PlanArgs& args, Context& context) {
     }
     std::cout << "study " << study.name << " (model " << model->name() << " " << model->version() << ")\n";
     std::cout << run_plan.run_count() << " runs; estimated output " << std::fixed << std::setprecision(1)
-              << static_cast<double>(bytes) / 1e6 << " MB (uncompressed)\n";
+              << static_cast<double>(bytes) / 1e6 << " MB (uncompressed"
+              << (study.want_series && !model->series().empty() ? "; series as compressed in trial runs" : "") << ")\n";
     for (const auto& a : axes) {
         std::cout << "  axis " << a["pointer"].get<std::string>() << " (" << a["kind"].get<std::string>() << ", "
                   << a["size"].get<std::size_t>() << "): ";

@@ -45,6 +45,12 @@ bool deflate(const std::vector<unsigned char>& in, std::vector<unsigned char>& o
 
 }  // namespace
 
+std::uint64_t filtered_size(const std::vector<double>& values) {
+    std::vector<unsigned char> raw(values.size() * sizeof(double)), out;
+    std::memcpy(raw.data(), values.data(), raw.size());
+    return deflate(shuffle(raw, sizeof(double)), out) ? out.size() : raw.size();
+}
+
 ChunkCompressor::ChunkCompressor() : helper_([this] { work(); }) {}
 
 ChunkCompressor::~ChunkCompressor() {

@@ -18,6 +18,9 @@
 
 namespace sweep::h5 {
 
+// The bytes HDF5's shuffle and deflate filters make of these doubles (as one chunk).
+std::uint64_t filtered_size(const std::vector<double>& values);
+
 class ChunkCompressor {
 public:
     ChunkCompressor();

@@ -66,6 +66,8 @@ private:
 // Throws OutputError when the HDF5 library crashes or hangs reading the file (h5_vet.cpp): a
 // forked child reads it all first. open_read calls it; each version of a file is checked once.
 void check_not_damaged(const std::string& path);
+// The same for many files, read in turn by one child: the first damaged one is named.
+void check_not_damaged(const std::vector<std::string>& paths);
 // A file this process has just written in full (and renamed into place): no check when it is read.
 void trust_written_file(const std::string& path);
 // Seconds the child may take besides one a MiB of file (30 by default; the fuzz target uses less).

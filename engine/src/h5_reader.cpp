@@ -80,6 +80,10 @@ json read_parts(hid_t provenance, const std::string& file) {
 
 }  // namespace
 
+void check_not_damaged(const std::vector<fs::path>& files) {
+    h5::check_not_damaged(std::vector<std::string>(files.begin(), files.end()));
+}
+
 ResultsSummary read_summary(const fs::path& path) {
     auto o = open_results(path);
     ResultsSummary s;

@@ -8,6 +8,7 @@
 // which has not touched the file, reports it damaged. HDF5 is deterministic on a given file:
 // what the child survived, the parent survives.
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
@@ -68,15 +69,8 @@ void read_attribute(hid_t object, const char* name) {
     H5Aclose(attr);
 }
 
-// Attributes the ways the readers reach them: by index in name order, then each by name.
-void read_attributes(hid_t object, const H5O_info_t& info) {
-    for (hsize_t i = 0; i < info.num_attrs; ++i) {
-        const ssize_t size = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        if (size < 0 || size > (1 << 16)) continue;
-        std::string name(static_cast<std::size_t>(size), '\0');
-        if (H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT) < 0) continue;
-        read_attribute(object, name.c_str());
-    }
+// Attributes the ways the readers reach them: by iteration in name order, each by name.
+void read_attributes(hid_t object, const H5O_info_t&) {
     hsize_t position = 0;
     H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &position,
                 [](hid_t o, const char* name, const H5A_info_t*, void*) -> herr_t { read_attribute(o, name); return 0; }, nullptr);
@@ -140,8 +134,21 @@ void read_object(hid_t object, Walk& walk) {
     }
 }
 
-// The child: read everything, then leave without running any exit handler (HDF5's included).
-[[noreturn]] void read_all_and_exit(const std::string& path) {
+// One file the ways the readers take, then every object in it.
+void read_all(const std::string& path) {
+    // Held open while the readers run: their opens of the file share this one's state.
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (registered_readers) registered_readers(path);
+    if (file >= 0) {
+        Walk walk;
+        read_object(file, walk);
+        H5Fclose(file);
+    }
+}
+
+// The child: read every file, telling the parent through `report` as each is done, then leave
+// without running any exit handler (HDF5's included).
+[[noreturn]] void read_all_and_exit(const std::vector<std::string>& paths, int report) {
     // Ctrl-C is the parent's to handle (a child killed by it would read as a crash); the child
     // must not outlive the parent either.
     ::signal(SIGINT, SIG_IGN);
@@ -154,36 +161,31 @@ void read_object(hid_t object, Walk& walk) {
     }
     if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback([] { ::_exit(1); });
     in_child = true;
-    // Held open while the readers run: their opens of the file share this one's state instead of
-    // building HDF5's half-MiB metadata cache again each (a merge checks thousands of parts).
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (registered_readers) registered_readers(path);
-    if (file >= 0) {
-        Walk walk;
-        read_object(file, walk);
+    for (const auto& path : paths) {
+        read_all(path);
+        const char done = 1;
+        while (::write(report, &done, 1) < 0 && errno == EINTR) {}
     }
     ::_exit(0);
 }
 
-// Waits for the child until the deadline; true when it exited cleanly.
-bool finished_cleanly(pid_t child, std::chrono::duration<double> timeout, bool& hung) {
+enum class Verdict { read, crashed, hung };
+
+// Waits up to `timeout` for the child to report one more file read.
+Verdict next_report(int report, std::chrono::duration<double> timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    auto pause = std::chrono::microseconds(200);
-    int status = 0;
     for (;;) {
-        const pid_t done = ::waitpid(child, &status, WNOHANG);
-        if (done == child) break;
-        if (done < 0 && errno != EINTR) return true;  // not ours to judge (a SIGCHLD handler reaped it)
-        if (std::chrono::steady_clock::now() > deadline) {
-            ::kill(child, SIGKILL);
-            while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
-            hung = true;
-            return false;
-        }
-        std::this_thread::sleep_for(pause);
-        pause = std::min(pause * 2, std::chrono::microseconds(20'000));
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+        if (left <= 0) return Verdict::hung;
+        pollfd fd{report, POLLIN, 0};
+        const int ready = ::poll(&fd, 1, static_cast<int>(std::min<long long>(left, 1 << 30)));
+        if (ready < 0 && errno == EINTR) continue;
+        if (ready == 0) return Verdict::hung;
+        char done = 0;
+        const ssize_t n = ::read(report, &done, 1);
+        if (n < 0 && errno == EINTR) continue;
+        return n == 1 ? Verdict::read : Verdict::crashed;  // end of file: the child died
     }
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 }  // namespace
@@ -210,26 +212,53 @@ void trust_written_file(const std::string& path) {
     checked.insert(version_of(st));
 }
 
-void check_not_damaged(const std::string& path) {
+void check_not_damaged(const std::string& path) { check_not_damaged(std::vector<std::string>{path}); }
+
+void check_not_damaged(const std::vector<std::string>& paths) {
     if (in_child) return;
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) return;  // H5Fopen reports a missing file in its own words
-    const Version version = version_of(st);
     std::lock_guard lock(checked_mutex);
-    if (checked.count(version)) return;
-    const pid_t child = ::fork();
-    if (child < 0) return;  // cannot guard: read as before
-    if (child == 0) read_all_and_exit(path);
-    // A second a MiB is 50 times slower than reading results files takes on a loaded machine.
-    const double timeout = base_timeout_s + static_cast<double>(st.st_size) / double(1 << 20);
-    bool hung = false;
-    if (!finished_cleanly(child, std::chrono::duration<double>(timeout), hung)) {
-        throw OutputError(path + ": the file is damaged: the HDF5 library " +
-                          (hung ? "did not finish reading it in " + std::to_string(static_cast<long>(timeout)) + " s"
-                                : std::string("crashed reading it")) +
-                          " (restore it from a copy, or run the study again to rewrite it)");
+    std::vector<std::string> pending;
+    std::vector<Version> versions;
+    std::vector<double> timeouts;
+    for (const auto& path : paths) {
+        struct stat st {};
+        if (::stat(path.c_str(), &st) != 0) continue;  // H5Fopen reports a missing file in its own words
+        const Version version = version_of(st);
+        if (checked.count(version) || std::find(versions.begin(), versions.end(), version) != versions.end()) continue;
+        pending.push_back(path);
+        versions.push_back(version);
+        // A second a MiB is 50 times slower than reading results files takes on a loaded machine.
+        timeouts.push_back(base_timeout_s + static_cast<double>(st.st_size) / double(1 << 20));
     }
-    checked.insert(version);
+    if (pending.empty()) return;
+    int report[2];
+    if (::pipe2(report, O_CLOEXEC) != 0) return;  // cannot guard: read as before
+    const pid_t child = ::fork();
+    if (child < 0) {
+        ::close(report[0]);
+        ::close(report[1]);
+        return;
+    }
+    if (child == 0) {
+        ::close(report[0]);
+        read_all_and_exit(pending, report[1]);
+    }
+    ::close(report[1]);
+    // One child reads them all in turn: a merge of thousands of parts forks once, not per part.
+    std::size_t done = 0;
+    Verdict verdict = Verdict::read;
+    while (done < pending.size() && (verdict = next_report(report[0], std::chrono::duration<double>(timeouts[done]))) == Verdict::read) {
+        checked.insert(versions[done++]);
+    }
+    ::close(report[0]);
+    if (verdict == Verdict::hung) ::kill(child, SIGKILL);
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
+    if (done == pending.size()) return;
+    throw OutputError(pending[done] + ": the file is damaged: the HDF5 library " +
+                      (verdict == Verdict::hung ? "did not finish reading it in " + std::to_string(static_cast<long>(timeouts[done])) + " s"
+                                                : std::string("crashed reading it")) +
+                      " (restore it from a copy, or run the study again to rewrite it)");
 }
 
 }  // namespace sweep::h5

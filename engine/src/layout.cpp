@@ -22,14 +22,18 @@ void write_attrs(hid_t object, const nlohmann::json& attrs) {
 }
 
 nlohmann::json read_attrs(hid_t object) {
+    // Names by one iteration: H5Aget_name_by_idx rebuilds the index of a dense attribute table at
+    // every call, which made a provenance group of 20 attributes cost 40 such builds.
+    std::vector<std::string> names;
+    hsize_t position = 0;
+    H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &position,
+                [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+                    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+                    return 0;
+                },
+                &names);
     nlohmann::json out = nlohmann::json::object();
-    H5O_info_t info;
-    if (H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS) < 0) return out;
-    for (hsize_t i = 0; i < info.num_attrs; ++i) {
-        const ssize_t size = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        if (size < 0) continue;
-        std::string name(static_cast<std::size_t>(size), '\0');
-        H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), static_cast<std::size_t>(size) + 1, H5P_DEFAULT);
+    for (const auto& name : names) {
         if (auto number = h5::read_attr_number(object, name)) {
             const double v = *number;
             if (v == static_cast<double>(static_cast<std::int64_t>(v))) out[name] = static_cast<std::int64_t>(v);

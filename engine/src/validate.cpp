@@ -249,13 +249,6 @@ void check_in_parallel(unsigned threads, std::size_t n, Chunk&& chunk) {
 
 }  // namespace
 
-std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan) {
-    std::uint64_t columns = 4;  // run_id, point_hash, status, wall_s
-    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
-    for (const auto& decl : model.outputs()) columns += decl.indexed ? 8 : 1;  // a guess of 8 per indexed family
-    return plan.run_count() * columns * 8 + 64 * 1024;
-}
-
 const ParameterDecl* find_declaration(const Model& model, const ParamPath& path) {
     const Declarations decls(model);
     const auto pattern = path.pattern();
@@ -270,8 +263,9 @@ void check_limits(const Study& study, const Model& model, const RunPlan& plan, c
         throw InputError("/axes", "the study expands to " + std::to_string(plan.run_count()) + " runs, more than the limit of " +
                                       std::to_string(study.max_runs) + " (raise \"limits\": {\"max_runs\": N} or pass --force)");
     }
-    const auto bytes = estimate_output_bytes(model, plan);
-    if (bytes > study.max_output_bytes && !options.force) {
+    if (options.force) return;  // (the estimate of series runs a few runs)
+    const auto bytes = estimate_output_bytes(model, plan, study.want_series);
+    if (bytes > study.max_output_bytes) {
         throw InputError("/axes", "the results would take about " + std::to_string(bytes) + " bytes, more than the limit of " +
                                       std::to_string(study.max_output_bytes) + " bytes (raise \"limits\": {\"max_output_bytes\": N} or pass --force)");
     }

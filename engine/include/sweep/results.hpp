@@ -113,6 +113,9 @@ struct ResultsSummary {
 };
 
 ResultsSummary read_summary(const std::filesystem::path& path);
+// The damaged-file check every read makes (README, reliability), for many files by one reading
+// process: a merge's parts are checked with one fork, not one each. Throws naming the first damaged.
+void check_not_damaged(const std::vector<std::filesystem::path>& files);
 ResultsTable read_table(const std::filesystem::path& path);  // numeric columns + failures
 // All /runs columns as text (numbers with %.17g), for export.
 void export_csv(const std::filesystem::path& path, std::ostream& out, const std::vector<std::string>& columns);

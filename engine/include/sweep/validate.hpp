@@ -33,8 +33,9 @@ struct ValidateOptions {
 std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& registry);
 RunPlan validate_study(const Study& study, const Model& model, const ValidateOptions& options = {});
 
-// A rough size of the results file before compression: 8 bytes a numeric cell, plus a fixed part.
-std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan);
+// A rough size of the results file: 8 bytes a numeric cell, plus a fixed part; with `want_series`,
+// the histories too, as long and as compressible as those of a few trial runs (size_estimate.cpp).
+std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan, bool want_series = false);
 
 // The declaration a parameter path is governed by (exact, or an open container above it), or
 // nullptr. Used for column units and descriptions.
