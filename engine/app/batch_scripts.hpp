@@ -1,5 +1,6 @@
-// The text of the two Slurm batch scripts of `sweep submit`: the job array (task K runs shard K/N)
-// and the merge job. Pure functions of their input, so tests can read the exact text.
+// The text of the two Slurm batch scripts of `sweep submit`: the job array (task K runs shard K/N,
+// or shards K, K + T, ... when there are more shards than the cluster allows array tasks) and the
+// merge job. Pure functions of their input, so tests can read the exact text.
 //
 // What data may steer the scripts: nothing. Paths (the binary, the study, the parts folder, the
 // merged file) appear once each, single-quoted for bash (shell_quote), in variable assignments
@@ -20,7 +21,8 @@ struct BatchJob {
     std::string partition;  // checked, or empty
     std::string time;       // checked, or empty
     unsigned cpus_per_task = 1;
-    std::uint64_t tasks = 1;
+    std::uint64_t tasks = 1;   // array tasks: at most the cluster's MaxArraySize
+    std::uint64_t shards = 1;  // >= tasks: task T runs shards T, T + tasks, ... in turn
     std::string sweep;     // absolute path of the sweep binary
     std::string study;     // absolute path of the study file
     std::string scripts;   // absolute path of the scripts folder (the parts go there too)
@@ -33,5 +35,8 @@ std::string part_file_name(std::uint64_t k, std::uint64_t tasks);
 
 std::string array_script(const BatchJob& job);
 std::string merge_script(const BatchJob& job);
+// parts.list beside the scripts: every part's file name, one a line (`sweep merge @LIST` reads
+// names relative to the list's folder), so the merge's command line stays short for 10^4 parts.
+std::string parts_list(const BatchJob& job);
 
 }  // namespace sweep::cli

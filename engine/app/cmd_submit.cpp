@@ -1,9 +1,12 @@
 // sweep submit STUDY.json --slurm --tasks N [--partition P] [--time T] [--cpus-per-task C] [-o OUT.h5] [--dry-run]
 //
-// Writes OUT.h5.slurm/{array.sbatch,merge.sbatch}: a job array whose task K runs shard K/N of the
-// study (many runs per task, never one tiny run each) with its SLURM_CPUS_PER_TASK threads and
-// --resume (so a failed task can simply be resubmitted), and a merge job that depends on the array
-// (afterok). Both are submitted with sbatch unless --dry-run.
+// Writes OUT.h5.slurm/{array.sbatch,merge.sbatch,parts.list}: a job array whose task K runs shard
+// K/N of the study (many runs per task, never one tiny run each) with its SLURM_CPUS_PER_TASK
+// threads and --resume (so a failed task can simply be resubmitted), and a merge job that depends
+// on the array (afterok) and reads its parts from parts.list. With N beyond the cluster's
+// MaxArraySize M the array has M tasks and task T runs shards T, T+M, ... in turn: one array
+// rather than several keeps one job id for the merge to depend on and one way to resubmit. Both
+// are submitted with sbatch unless --dry-run.
 //
 // No data steers the scripts or the commands (batch_scripts.hpp says how the text is built):
 // sbatch and scontrol are started from an argument vector, never a shell, and sbatch runs in the
@@ -114,26 +117,29 @@ void submit(const SubmitArgs& args, Context& context) {
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model);
     if (args.tasks == 0) throw InputError("--tasks", "expected a whole number of array tasks >= 1");
-    const std::uint64_t tasks = std::min<std::uint64_t>(args.tasks, plan.run_count());
+    const std::uint64_t shards = std::min<std::uint64_t>(args.tasks, plan.run_count());
     const fs::path out = merged_output(args, study);
-    if (!args.dry_run) {
-        const auto limit = max_array_size();
-        if (tasks > limit) {  // indices 0..tasks-1 must stay below MaxArraySize
-            throw InputError("--tasks", std::to_string(tasks) + " array tasks exceed the cluster's MaxArraySize of " + std::to_string(limit) +
-                                            " (pass --tasks " + std::to_string(limit) + " or fewer: each task then runs more of the study)");
-        }
-    }
+    // Array indices 0..tasks-1 must stay below MaxArraySize: past it, each task runs several
+    // shards in turn (one array, so one job id to depend on and one line to resubmit a task).
+    const std::uint64_t tasks = args.dry_run ? shards : std::min(shards, max_array_size());
     const fs::path dir = fs::path(out.string() + ".slurm");
     fs::create_directories(dir);
     const BatchJob job{.job_name = slurm_job_name(study.name), .partition = args.partition, .time = args.time,
-                       .cpus_per_task = args.cpus_per_task, .tasks = tasks, .sweep = self_path(),
+                       .cpus_per_task = args.cpus_per_task, .tasks = tasks, .shards = shards, .sweep = self_path(),
                        .study = fs::absolute(args.study).string(), .scripts = dir.string(), .output = out.string(),
                        .allow_ref_outside = args.allow_ref_outside};
     write_script(dir / "array.sbatch", array_script(job));
     write_script(dir / "merge.sbatch", merge_script(job));
+    write_script(dir / "parts.list", parts_list(job));
 
-    std::cout << "sweep: " << plan.run_count() << " runs in " << tasks << " array tasks (about " << (plan.run_count() + tasks - 1) / tasks
-              << " runs each); scripts in " << dir.string() << '\n';
+    std::cout << "sweep: " << plan.run_count() << " runs in " << shards << " shards (about " << (plan.run_count() + shards - 1) / shards
+              << " runs each)";
+    if (shards > tasks) {
+        std::cout << " on " << tasks << " array tasks, the cluster's MaxArraySize: task T runs shards T, T+" << tasks << ", ...";
+    }
+    std::cout << "; scripts in " << dir.string() << '\n';
+    std::cout << "resubmit failed " << (shards > tasks ? "shards K (task K % " + std::to_string(tasks) + ")" : std::string("tasks"))
+              << " from the scripts folder with: sbatch --array=T,... array.sbatch\n";
     if (args.dry_run) {
         std::cout << "dry run: submit from the scripts folder (the jobs' working directory: the logs go there) with\n  cd "
                   << shell_quote(dir.string())
@@ -150,7 +156,7 @@ void setup_submit(CLI::App& app, Context& context) {
     auto* cmd = app.add_subcommand("submit", "run a study on a cluster: a Slurm job array of shards and a dependent merge");
     cmd->add_option("study", args->study, "study file (JSON)")->required();
     cmd->add_flag("--slurm", args->slurm, "submit to Slurm (sbatch)");
-    cmd->add_option("--tasks", args->tasks, "array tasks (each runs one shard)")->required();
+    cmd->add_option("--tasks", args->tasks, "shards (one array task each, several a task past the cluster's MaxArraySize)")->required();
     cmd->add_option("--partition", args->partition, "Slurm partition (letters, digits, . _ -; a comma-separated list)");
     cmd->add_option("--time", args->time, "time limit per task (Slurm format, e.g. 90, 02:00:00, 1-12)");
     cmd->add_option("--cpus-per-task", args->cpus_per_task, "threads of each task (>= 1)")->default_val(1);

@@ -85,7 +85,8 @@ class DryRun(TempDirTest):
         self.assertEqual(r.returncode, 0, r.stderr)
         scripts = os.fsencode(out) + b".slurm"
         self.assertEqual(tree(self.dir) - before, {os.path.relpath(p, os.fsencode(self.dir)) for p in
-                                                   (scripts, scripts + b"/array.sbatch", scripts + b"/merge.sbatch")})
+                                                   (scripts, scripts + b"/array.sbatch", scripts + b"/merge.sbatch",
+                                                    scripts + b"/parts.list")})
         with open(scripts + b"/array.sbatch", "rb") as f:
             array = f.read()
         with open(scripts + b"/merge.sbatch", "rb") as f:
@@ -105,9 +106,9 @@ class DryRun(TempDirTest):
         self.assertEqual(merge.split(b"\nset -eu\n")[0],
                          b"#!/bin/bash\n#SBATCH --job-name=" + job_name + b"\n#SBATCH --partition=short,long\n#SBATCH --time=1-00:30\n"
                          b"#SBATCH --cpus-per-task=1\n#SBATCH --output=merge.log\n"
-                         b"# Written by sweep submit. Merges the array's parts into the results file and logs to\n"
-                         b"# merge.log in this script's folder: the job's working directory when submitted from there.\n"
-                         b"# Resubmit from this folder with sbatch merge.sbatch")
+                         b"# Written by sweep submit. Merges the array's parts (named in parts.list) into the results file\n"
+                         b"# and logs to merge.log in this script's folder: the job's working directory when submitted from\n"
+                         b"# there. Resubmit from this folder with sbatch merge.sbatch")
 
         self.fake_sweep(binary)
         before = tree(self.dir)
@@ -121,12 +122,51 @@ class DryRun(TempDirTest):
                                       "cwd": self.canary}])
         r, calls = self.run_script(scripts + b"/merge.sbatch", {})
         self.assertEqual(r.returncode, 0, r.stderr)
-        parts = [scripts + f"/part-{k}-of-3.h5".encode() for k in range(3)]
-        self.assertEqual(calls, [{"argv": [x.hex() for x in [b(binary), b"merge", b(out)] + parts + [b"--force"]], "cwd": self.canary}])
+        self.assertEqual(calls, [{"argv": [x.hex() for x in [b(binary), b"merge", b(out), b"@" + scripts + b"/parts.list", b"--force"]],
+                                  "cwd": self.canary}])
+        with open(scripts + b"/parts.list", "rb") as f:
+            self.assertEqual(f.read(), b"part-0-of-3.h5\npart-1-of-3.h5\npart-2-of-3.h5\n")
         r, _ = self.run_script(scripts + b"/merge.sbatch", {}, 2)
         self.assertEqual(r.returncode, 2)
         self.assertEqual(tree(self.dir) - before, {b"argv.log"})  # no PWNED-* anywhere
         self.assertEqual(os.listdir(self.canary), [])
+
+    def test_more_shards_than_max_array_size_run_in_turn(self):
+        # a fake cluster: scontrol says MaxArraySize = 4, sbatch accepts and prints a job id
+        tools = self.path("tools")
+        os.mkdir(tools)
+        for name, text in (("scontrol", "echo 'MaxArraySize            = 4'"), ("sbatch", "echo 1234")):
+            with open(os.path.join(tools, name), "w") as f:
+                f.write("#!/bin/bash\n" + text + "\n")
+            os.chmod(os.path.join(tools, name), 0o755)
+        binary = os.path.join(self.path("bin"), "sweep")
+        os.mkdir(self.path("bin"))
+        shutil.copy2(TESTBIN, binary)
+        study = self.write_study("grid.json", GRID)
+        out = self.path("out.h5")
+        env = dict(os.environ, PATH=tools + ":" + os.environ["PATH"])
+        r = subprocess.run([binary, "submit", study, "--slurm", "--tasks", "10", "-o", out], cwd=self.dir, env=env,
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout, f"sweep: 72 runs in 10 shards (about 8 runs each) on 4 array tasks, the cluster's MaxArraySize: "
+                                   f"task T runs shards T, T+4, ...; scripts in {out}.slurm\n"
+                                   "resubmit failed shards K (task K % 4) from the scripts folder with: sbatch --array=T,... array.sbatch\n"
+                                   f"array job 1234\nmerge job 1234 -> {out}\n")
+        scripts = out + ".slurm"
+        with open(scripts + "/array.sbatch") as f:
+            self.assertIn("\n#SBATCH --array=0-3\n", f.read())
+        with open(scripts + "/parts.list") as f:
+            self.assertEqual(f.read(), "".join(f"part-{k}-of-10.h5\n" for k in range(10)))
+        self.fake_sweep(binary)
+        for code, script_exit in ((0, 0), (1, 0), (3, 3)):
+            r, calls = self.run_script(scripts + "/array.sbatch", {"SLURM_ARRAY_TASK_ID": "1", "SLURM_CPUS_PER_TASK": "2"}, code)
+            self.assertEqual(r.returncode, script_exit, r.stderr)
+            self.assertEqual([[bytes.fromhex(x).decode() for x in c["argv"][1:]] for c in calls],
+                             [["run", study, "-o", f"{scripts}/part-{k}-of-10.h5", "--shard", f"{k}/10", "-j", "2", "--resume", "--quiet"]
+                              for k in (1, 5, 9)])  # a failed shard does not stop the task's others
+            expected = "".join(f"sweep: shard {k}/10 failed (exit 3); resubmit from this folder with: sbatch --array=1 array.sbatch\n"
+                               for k in (1, 5, 9)) if code == 3 else ""
+            self.assertEqual(r.stderr.decode(), expected)
 
     def test_printed_instructions_are_safe_to_paste(self):
         study = self.write_study("grid.json", GRID)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""A real Slurm: `sweep submit --slurm --tasks 4` on a single-node cluster started for the test;
-the merged file equals a local `sweep run` of the same study. Hostile bytes in the binary's path,
+"""A real Slurm: `sweep submit --slurm --tasks 4` on a single-node cluster started for the test,
+and --tasks 20 past a MaxArraySize of 8 (each array task runs several shards in turn); the merged
+files equal a local `sweep run` of the same study. Hostile bytes in the binary's path,
 the study's name and output and -o run nothing and land every file where it belongs; bad
 --partition and --time are refused before anything is written or queued."""
 import os
@@ -22,16 +23,36 @@ import json  # noqa: E402
 
 class Slurm(unittest.TestCase):
     def test_job_array_and_merge(self):
-        with tempfile.TemporaryDirectory(prefix="sweep-slurm-study-") as work, SlurmCluster(max_array_size=50) as cluster:
+        with tempfile.TemporaryDirectory(prefix="sweep-slurm-study-") as work, SlurmCluster(max_array_size=8) as cluster:
             study = os.path.join(work, "grid.json")
             with open(study, "w") as f:
                 json.dump(dict(GRID, base={"x0_m": 0.02, "modes": 2, "fail_above_stiffness": 650}), f)
             out = os.path.join(work, "merged.h5")
-            limits = subprocess.run([TESTBIN, "submit", study, "--slurm", "--tasks", "60", "-o", out], env=cluster.env,
-                                    capture_output=True, text=True)
-            self.assertEqual(limits.returncode, 2, limits.stdout)
-            self.assertEqual(limits.stderr, "sweep: --tasks: 60 array tasks exceed the cluster's MaxArraySize of 50 "
-                                            "(pass --tasks 50 or fewer: each task then runs more of the study)\n")
+            local = os.path.join(work, "local.h5")
+            run(["run", study, "-o", local, "-q"], check=1)
+            a = data_columns(local)
+            # More shards than MaxArraySize allows array tasks: 20 shards on 8 tasks, task T runs
+            # shards T, T+8 (and T+16) in turn; the merge reads them from parts.list.
+            many = os.path.join(work, "many.h5")
+            r = subprocess.run([TESTBIN, "submit", study, "--slurm", "--tasks", "20", "-o", many], env=cluster.env,
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertIn("72 runs in 20 shards (about 4 runs each) on 8 array tasks, the cluster's MaxArraySize", r.stdout)
+            lines = dict(line.split(" job ", 1) for line in r.stdout.splitlines() if " job " in line)
+            array_id, merge_id = lines["array"].strip(), lines["merge"].split()[0]
+            self.assertEqual(set(cluster.wait_job(array_id)), {"COMPLETED"}, cluster.logs())
+            self.assertEqual(cluster.wait_job(merge_id), ["COMPLETED"], cluster.logs())
+            b = data_columns(many)
+            self.assertEqual(sorted(a), sorted(b))
+            for name in a:
+                self.assertEqual(a[name], b[name], name)
+            self.assertEqual(sorted(n for n in os.listdir(many + ".slurm") if n.endswith(".h5")),
+                             sorted(f"part-{k}-of-20.h5" for k in range(20)))
+            self.assertEqual(sorted(n for n in os.listdir(many + ".slurm") if n.endswith(".log")),
+                             sorted(["merge.log"] + [f"task-{t}.log" for t in range(8)]))
+            with open(f"{many}.slurm/merge.log") as f:
+                self.assertEqual(f.read(), f"sweep: merged 20 parts into {many}: 72 runs\n")
+
             r = subprocess.run([TESTBIN, "submit", study, "--slurm", "--tasks", "4", "--cpus-per-task", "1", "-o", out],
                                env=cluster.env, capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
@@ -39,9 +60,7 @@ class Slurm(unittest.TestCase):
             array_id, merge_id = lines["array"].strip(), lines["merge"].split()[0]
             self.assertEqual(set(cluster.wait_job(array_id)), {"COMPLETED"}, cluster.logs())
             self.assertEqual(cluster.wait_job(merge_id), ["COMPLETED"], cluster.logs())
-            local = os.path.join(work, "local.h5")
-            run(["run", study, "-o", local, "-q"], check=1)
-            a, b = data_columns(local), data_columns(out)
+            b = data_columns(out)
             self.assertEqual(sorted(a), sorted(b))
             for name in a:
                 self.assertEqual(a[name], b[name], name)
@@ -127,7 +146,7 @@ class Slurm(unittest.TestCase):
                     self.assertEqual(a[column], b[column], column)
                 with open(out + ".slurm/merge.log", newline="") as f:
                     self.assertEqual(f.read(), f"sweep: merged {tasks} parts into {out}: 72 runs\n")
-                scripts = ["array.sbatch", "merge.sbatch", "merge.log"] + [f"task-{k}.log" for k in range(tasks)]
+                scripts = ["array.sbatch", "merge.sbatch", "parts.list", "merge.log"] + [f"task-{k}.log" for k in range(tasks)]
                 scripts += [f"part-{k}-of-{tasks}.h5" for k in range(tasks)]
                 for path in [out, out + ".slurm"] + [os.path.join(out + ".slurm", n) for n in scripts]:
                     expected[os.fsencode(os.path.relpath(path, work))] = None

@@ -121,7 +121,7 @@ TEST(SlurmReadsAsPattern, PercentAndBackslash) {
 }
 
 BatchJob example_job() {
-    return BatchJob{.job_name = "sweep-grid", .partition = "debug", .time = "1-00:30", .cpus_per_task = 2, .tasks = 3,
+    return BatchJob{.job_name = "sweep-grid", .partition = "debug", .time = "1-00:30", .cpus_per_task = 2, .tasks = 3, .shards = 3,
                     .sweep = "/opt/it's/sweep", .study = "/w/grid.json", .scripts = "/w/out\n.h5.slurm", .output = "/w/out\n.h5",
                     .allow_ref_outside = true};
 }
@@ -161,14 +161,54 @@ TEST(BatchScripts, MergeScriptText) {
               "#SBATCH --job-name=sweep-grid\n"
               "#SBATCH --cpus-per-task=1\n"
               "#SBATCH --output=merge.log\n"
-              "# Written by sweep submit. Merges the array's parts into the results file and logs to\n"
-              "# merge.log in this script's folder: the job's working directory when submitted from there.\n"
-              "# Resubmit from this folder with sbatch merge.sbatch\n"
+              "# Written by sweep submit. Merges the array's parts (named in parts.list) into the results file\n"
+              "# and logs to merge.log in this script's folder: the job's working directory when submitted from\n"
+              "# there. Resubmit from this folder with sbatch merge.sbatch\n"
               "set -eu\n"
               "sweep='/opt/it'\\''s/sweep'\n"
               "parts='/w/out\n.h5.slurm'\n"
               "out='/w/out\n.h5'\n"
-              "\"$sweep\" merge \"$out\" \"$parts/part-0-of-3.h5\" \"$parts/part-1-of-3.h5\" \"$parts/part-2-of-3.h5\" --force\n");
+              "\"$sweep\" merge \"$out\" \"@$parts/parts.list\" --force\n");
+    EXPECT_EQ(parts_list(job), "part-0-of-3.h5\npart-1-of-3.h5\npart-2-of-3.h5\n");
+}
+
+// Past the cluster's MaxArraySize: 5 shards on 2 tasks, task T runs shards T, T+2, T+4 in turn.
+TEST(BatchScripts, SeveralShardsATaskScriptText) {
+    BatchJob job = example_job();
+    job.partition.clear();
+    job.time.clear();
+    job.allow_ref_outside = false;
+    job.tasks = 2;
+    job.shards = 5;
+    EXPECT_EQ(array_script(job),
+              "#!/bin/bash\n"
+              "#SBATCH --job-name=sweep-grid\n"
+              "#SBATCH --array=0-1\n"
+              "#SBATCH --cpus-per-task=2\n"
+              "#SBATCH --output=task-%a.log\n"
+              "# Written by sweep submit. The study is cut into 5 shards (shard K: run_id % 5 == K), more than\n"
+              "# the cluster's MaxArraySize lets one array hold: task T runs shards T, T+2, T+4, ... in turn into\n"
+              "# part-K-of-5.h5 and logs to task-T.log, all in this script's folder: the job's working\n"
+              "# directory when submitted from there. Shard K is task K % 2; resubmit failed tasks from this folder\n"
+              "# with sbatch --array=T,... array.sbatch (their finished shards are kept: --resume)\n"
+              "set -u\n"
+              "sweep='/opt/it'\\''s/sweep'\n"
+              "study='/w/grid.json'\n"
+              "parts='/w/out\n.h5.slurm'\n"
+              "status=0\n"
+              "k=${SLURM_ARRAY_TASK_ID}\n"
+              "while [ \"$k\" -lt 5 ]; do\n"
+              "    \"$sweep\" run \"$study\" -o \"$parts/part-$k-of-5.h5\" --shard \"$k/5\" -j \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet\n"
+              "    rc=$?\n"
+              "    # 1 = the shard finished with some failed runs (recorded): still a success for the merge\n"
+              "    if [ \"$rc\" -gt 1 ]; then\n"
+              "        echo \"sweep: shard $k/5 failed (exit $rc); resubmit from this folder with: sbatch --array=${SLURM_ARRAY_TASK_ID} array.sbatch\" >&2\n"
+              "        status=$rc\n"
+              "    fi\n"
+              "    k=$((k + 2))\n"
+              "done\n"
+              "exit \"$status\"\n");
+    EXPECT_EQ(parts_list(job), "part-0-of-5.h5\npart-1-of-5.h5\npart-2-of-5.h5\npart-3-of-5.h5\npart-4-of-5.h5\n");
 }
 
 TEST(Capture, SeparatesStdoutAndStderrAndReportsTheStatus) {
