@@ -43,7 +43,8 @@ def parse_args(argv=None):
 
 
 def run_measured(argv, **kwargs):
-    """Wall s and the peak RSS (MB) of one command, from wait4 (it includes the children it waited for)."""
+    """Wall s, peak RSS (MB) and CPU s (user + sys) of one command, from wait4 (which includes the
+    children it waited for): on a shared machine the CPU time is what an idle one would take."""
     start = time.monotonic()
     p = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, **kwargs)
     err = p.stderr.read()
@@ -52,18 +53,18 @@ def run_measured(argv, **kwargs):
     wall = time.monotonic() - start
     if p.returncode not in (0, 1):
         sys.exit(f"bench_scale: {' '.join(map(str, argv))} failed ({p.returncode}): {err.decode(errors='replace')}")
-    return wall, usage.ru_maxrss / 1024.0
+    return wall, usage.ru_maxrss / 1024.0, usage.ru_utime + usage.ru_stime
 
 
 def write_study(path, runs):
-    """An oscillator study of `runs` runs (a grid of two axes), one time step a run."""
+    """An oscillator study of `runs` runs (a grid of two axes), two time steps a run."""
     a = 1
     while a * a < runs:
         a *= 10
     a = min(a, runs)
     b = runs // a
     assert a * b == runs, "runs must be a power of ten"
-    study = {"name": f"scale-{runs}", "model": "oscillator", "base": {"t_end_s": 0.001, "dt_s": 0.001, "modes": 1},
+    study = {"name": f"scale-{runs}", "model": "oscillator", "base": {"t_end_s": 0.002, "dt_s": 0.001, "modes": 1},
              "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.02, "num": a}},
                       {"param": "damping_ratio", "linspace": {"start": 0.01, "stop": 0.2, "num": b}}],
              "limits": {"max_runs": runs}}
@@ -72,7 +73,7 @@ def write_study(path, runs):
 
 
 def run_shards(testbin, study, parts, shards, jobs):
-    """Every shard into parts/; (wall s, the largest shard's peak RSS MB)."""
+    """Every shard into parts/; (wall s, the largest shard's peak RSS MB, CPU s of all)."""
     parts.mkdir(parents=True, exist_ok=True)
 
     def one(k):
@@ -82,7 +83,7 @@ def run_shards(testbin, study, parts, shards, jobs):
     start = time.monotonic()
     with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
         results = list(pool.map(one, range(shards)))
-    return time.monotonic() - start, max(rss for _, rss in results)
+    return time.monotonic() - start, max(r[1] for r in results), sum(r[2] for r in results)
 
 
 def scale_case(testbin, work, runs, shards, jobs, rows):
@@ -90,14 +91,14 @@ def scale_case(testbin, work, runs, shards, jobs, rows):
     label = f"10^{len(str(runs)) - 1} runs" if str(runs).strip("0") == "1" else f"{runs} runs"
     study = write_study(work / f"scale-{runs}.json", runs)
     parts = work / f"parts-{runs}-{shards}"
-    wall, rss = run_shards(testbin, study, parts, shards, jobs)
-    rows.append((f"`sweep run --shard K/{shards}` x {shards} ({jobs} at a time)", label, wall, rss, "largest shard's peak RSS"))
+    wall, rss, cpu = run_shards(testbin, study, parts, shards, jobs)
+    rows.append((f"`sweep run --shard K/{shards}` x {shards} ({jobs} at a time)", label, wall, cpu, rss, "largest shard's peak RSS"))
     merged = work / f"merged-{runs}-{shards}.h5"
-    wall, rss = run_measured([str(testbin), "merge", str(merged), str(parts), "--force", "-q"])
+    wall, rss, cpu = run_measured([str(testbin), "merge", str(merged), str(parts), "--force", "-q"])
     size = merged.stat().st_size
-    rows.append((f"`sweep merge` of {shards} parts (a folder)", label, wall, rss, f"{size / runs:.1f} bytes per run"))
-    wall, rss = run_measured([str(testbin), "info", str(merged)])
-    rows.append(("`sweep info` of the merged file", label, wall, rss, ""))
+    rows.append((f"`sweep merge` of {shards} parts (a folder)", label, wall, cpu, rss, f"{size / runs:.1f} bytes per run"))
+    wall, rss, cpu = run_measured([str(testbin), "info", str(merged)])
+    rows.append(("`sweep info` of the merged file", label, wall, cpu, rss, ""))
     shutil.rmtree(parts)
     return merged
 
@@ -109,13 +110,13 @@ def hook_rows(name, function, testbin, merged):
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return [(step, "", wall, rss, note) for step, wall, rss, note in getattr(module, function)(str(testbin), str(merged))]
+    return [(step, "", wall, None, rss, note) for step, wall, rss, note in getattr(module, function)(str(testbin), str(merged))]
 
 
 def table(rows):
-    lines = ["| step | study | wall s | peak RSS MB | note |", "|---|---|---|---|---|"]
-    for step, study, wall, rss, note in rows:
-        lines.append(f"| {step} | {study} | {wall:.2f} | {rss:.0f} | {note} |")
+    lines = ["| step | study | wall s | CPU s | peak RSS MB | note |", "|---|---|---|---|---|---|"]
+    for step, study, wall, cpu, rss, note in rows:
+        lines.append(f"| {step} | {study} | {wall:.2f} | {'' if cpu is None else f'{cpu:.2f}'} | {rss:.0f} | {note} |")
     return "\n".join(lines)
 
 
@@ -158,7 +159,7 @@ def main(argv=None):
         rows += hook_rows("bench_analysis", "measure_analysis", testbin, merged)
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    text = (f"{SCALE_HEADER}\n\nscripts/bench --scale: oscillator studies (one time step a run) cut into shards, then merged "
+    text = (f"{SCALE_HEADER}\n\nscripts/bench --scale: oscillator studies (two time steps a run) cut into shards, then merged "
             f"and summarised. Peak RSS from wait4 of each command. {head}.\n\n{table(rows)}\n")
     write_output(args.output, text)
     print(text)
