@@ -4,7 +4,11 @@ sweep_add_model(train
     src/car_fields.cpp
     src/input.cpp
     src/forces.cpp
+    src/train_system.cpp
+    src/fct.cpp
+    src/observation.cpp
     src/simulation.cpp
+    src/printed_value.cpp
     src/deck.cpp
     src/declarations.cpp
     src/model.cpp)

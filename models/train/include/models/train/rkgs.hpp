@@ -46,177 +46,213 @@ struct RkgsResult {
     RkgsStats stats;
 };
 
-// prmt = {PRMT(1), PRMT(2), PRMT(3), PRMT(4)}. `dery` holds the error weights on entry (sum 1).
+namespace detail {
+
+// The integrator's state between the labels of the listing; one object per call of rkgs.
 template <class Callbacks>
-RkgsResult rkgs(const double (&prmt)[4], std::vector<double>& y, std::vector<double>& dery, Callbacks& cb) {
-    const std::size_t n = y.size();
-    RkgsResult r;
-    std::vector<double> aux(8 * n);
-    auto AUX = [&](int row, std::size_t i) -> double& { return aux[static_cast<std::size_t>(row - 1) * n + i]; };
-    auto fct = [&](double at) {
-        cb.fct(at, y, dery);
-        ++r.stats.derivative_calls;
-    };
+class Rkgs {
+public:
+    Rkgs(const double (&prmt)[4], std::vector<double>& y, std::vector<double>& dery, Callbacks& cb)
+        : prmt_(prmt), y_(y), dery_(dery), cb_(cb), n_(y.size()), aux_(8 * y.size()) {}
 
-    for (std::size_t i = 0; i < n; ++i) AUX(8, i) = .06666667 * dery[i];
-    double x = prmt[0];
-    const double xend = prmt[1];
-    double h = prmt[2];
-    fct(x);
-    const double test = h * (xend - x);
-    if (!(test > 0.0)) {  // labels 37, 38 -> 39
-        r.status = test < 0.0 ? RkgsStatus::wrong_sign : RkgsStatus::zero_step;
-        cb.outp(x, y, dery, static_cast<int>(r.status));
-        r.x = x;
-        r.h = h;
-        return r;
-    }
-    const double a[4] = {.5, .2928932, 1.707107, .1666667};
-    const double b[4] = {2., 1., 1., 2.};
-    const double c[4] = {.5, .2928932, 1.707107, .5};
-    for (std::size_t i = 0; i < n; ++i) {
-        AUX(1, i) = y[i];
-        AUX(2, i) = dery[i];
-        AUX(3, i) = 0.;
-        AUX(6, i) = 0.;
-    }
-    int irec = 0;
-    h = h + h;
-    int ihlf = -1;
-    int istep = 0;
-    int iend = 0;
-    double delt = 0.;
+    RkgsResult run() {
+        for (std::size_t i = 0; i < n_; ++i) AUX(8, i) = .06666667 * dery_[i];
+        x_ = prmt_[0];
+        const double xend = prmt_[1];
+        h_ = prmt_[2];
+        fct(x_);
+        const double test = h_ * (xend - x_);
+        if (!(test > 0.0)) {  // labels 37, 38 -> 39
+            r_.status = test < 0.0 ? RkgsStatus::wrong_sign : RkgsStatus::zero_step;
+            cb_.outp(x_, y_, dery_, static_cast<int>(r_.status));
+            r_.x = x_;
+            r_.h = h_;
+            return r_;
+        }
+        for (std::size_t i = 0; i < n_; ++i) {
+            AUX(1, i) = y_[i];
+            AUX(2, i) = dery_[i];
+            AUX(3, i) = 0.;
+            AUX(6, i) = 0.;
+        }
+        int irec = 0;
+        h_ = h_ + h_;
+        ihlf_ = -1;
+        istep_ = 0;
+        iend_ = 0;
+        delt_ = 0.;
 
-    auto halve = [&]() {  // label 18
-        ++ihlf;
-        if (ihlf > r.stats.max_ihlf) r.stats.max_ihlf = ihlf;
-        x = x - h;
-        h = .5 * h;
-        for (std::size_t i = 0; i < n; ++i) {
-            y[i] = AUX(1, i);
-            dery[i] = AUX(2, i);
+        while (true) {
+            // Label 4: start of a Runge-Kutta step.
+            const double over = (x_ + h_ - xend) * h_;
+            if (over >= 0.0) {
+                if (over > 0.0) h_ = xend - x_;  // 5
+                iend_ = 1;                       // 6
+            }
+            // Label 7: recording of the initial values of this step.
+            if (cb_.poll() || cb_.outp(x_, y_, dery_, irec)) {
+                r_.status = RkgsStatus::stopped;
+                break;
+            }
+            if (!double_step()) {  // 36: IHLF = 11
+                r_.status = RkgsStatus::step_underflow;
+                r_.x = x_;
+                r_.h = h_;
+                r_.delt = delt_;
+                fct(x_);
+                cb_.outp(x_, y_, dery_, 11);
+                return r_;
+            }
+            if (accept()) {
+                r_.status = RkgsStatus::stopped;
+                break;
+            }
+            irec = ihlf_;
+            if (iend_ > 0) {  // -> 39
+                cb_.outp(x_, y_, dery_, ihlf_);
+                break;
+            }
+            double_increment();
+        }
+        r_.x = x_;
+        r_.h = h_;
+        r_.delt = delt_;
+        return r_;
+    }
+
+private:
+    static constexpr double a[4] = {.5, .2928932, 1.707107, .1666667};
+    static constexpr double b[4] = {2., 1., 1., 2.};
+    static constexpr double c[4] = {.5, .2928932, 1.707107, .5};
+
+    double& AUX(int row, std::size_t i) { return aux_[static_cast<std::size_t>(row - 1) * n_ + i]; }
+
+    void fct(double at) {
+        cb_.fct(at, y_, dery_);
+        ++r_.stats.derivative_calls;
+    }
+
+    void halve() {  // label 18
+        ++ihlf_;
+        if (ihlf_ > r_.stats.max_ihlf) r_.stats.max_ihlf = ihlf_;
+        x_ = x_ - h_;
+        h_ = .5 * h_;
+        for (std::size_t i = 0; i < n_; ++i) {
+            y_[i] = AUX(1, i);
+            dery_[i] = AUX(2, i);
             AUX(6, i) = AUX(3, i);
         }
-    };
+    }
 
-    while (true) {
-        // Label 4: start of a Runge-Kutta step.
-        const double over = (x + h - xend) * h;
-        if (over >= 0.0) {
-            if (over > 0.0) h = xend - x;  // 5
-            iend = 1;                      // 6
-        }
-        // Label 7: recording of the initial values of this step.
-        if (cb.poll()) {
-            r.status = RkgsStatus::stopped;
-            break;
-        }
-        if (cb.outp(x, y, dery, irec)) {
-            r.status = RkgsStatus::stopped;
-            break;
-        }
-        int itest = 0;  // 8
-        bool failed = false;
-        while (true) {
-            ++istep;  // 9
-            // Labels 10-14: the innermost Runge-Kutta loop (Gill's coefficients).
-            for (int j = 1;; ++j) {
-                const double aj = a[j - 1];
-                const double bj = b[j - 1];
-                const double cj = c[j - 1];
-                for (std::size_t i = 0; i < n; ++i) {
-                    const double r1 = h * dery[i];
-                    double r2 = aj * (r1 - bj * AUX(6, i));
-                    y[i] = y[i] + r2;
-                    r2 = r2 + r2 + r2;
-                    AUX(6, i) = AUX(6, i) + r2 - cj * r1;
-                }
-                if (j >= 4) break;
-                if (j + 1 != 3) x = x + .5 * h;
-                fct(x);
+    // Labels 10-14: the innermost Runge-Kutta loop (Gill's coefficients).
+    void gill_step() {
+        for (int j = 1;; ++j) {
+            const double aj = a[j - 1];
+            const double bj = b[j - 1];
+            const double cj = c[j - 1];
+            for (std::size_t i = 0; i < n_; ++i) {
+                const double r1 = h_ * dery_[i];
+                double r2 = aj * (r1 - bj * AUX(6, i));
+                y_[i] = y_[i] + r2;
+                r2 = r2 + r2 + r2;
+                AUX(6, i) = AUX(6, i) + r2 - cj * r1;
             }
+            if (j >= 4) break;
+            if (j + 1 != 3) x_ = x_ + .5 * h_;
+            fct(x_);
+        }
+    }
+
+    // Labels 8-27: the whole step, then the two halves, halving until DELT <= PRMT(4).
+    // False when IHLF would pass 10.
+    bool double_step() {
+        int itest = 0;  // 8
+        while (true) {
+            ++istep_;  // 9
+            gill_step();
             // Label 15: test of accuracy.
             if (itest <= 0) {  // 16-17: no test possible yet
-                for (std::size_t i = 0; i < n; ++i) AUX(4, i) = y[i];
+                for (std::size_t i = 0; i < n_; ++i) AUX(4, i) = y_[i];
                 itest = 1;
-                istep = istep + istep - 2;
+                istep_ = istep_ + istep_ - 2;
                 halve();
                 continue;
             }
-            const int imod = istep / 2;  // 20
-            if (istep != imod + imod) {  // 21-22: first half step done
-                fct(x);
-                for (std::size_t i = 0; i < n; ++i) {
-                    AUX(5, i) = y[i];
-                    AUX(7, i) = dery[i];
+            const int imod = istep_ / 2;   // 20
+            if (istep_ != imod + imod) {  // 21-22: first half step done
+                fct(x_);
+                for (std::size_t i = 0; i < n_; ++i) {
+                    AUX(5, i) = y_[i];
+                    AUX(7, i) = dery_[i];
                 }
-                cb.midpoint(x);
+                cb_.midpoint(x_);
                 continue;
             }
-            delt = 0.;  // 23-24
-            for (std::size_t i = 0; i < n; ++i) delt = delt + AUX(8, i) * std::abs(AUX(4, i) - y[i]);
-            if (delt <= prmt[3]) break;  // 28: result values are good
-            if (ihlf >= 10) {  // 25 -> 36
-                failed = true;
-                break;
-            }
-            for (std::size_t i = 0; i < n; ++i) AUX(4, i) = AUX(5, i);  // 26-27
-            istep = istep + istep - 4;
-            x = x - h;
-            iend = 0;
-            ++r.stats.error_halvings;
+            delt_ = 0.;  // 23-24
+            for (std::size_t i = 0; i < n_; ++i) delt_ = delt_ + AUX(8, i) * std::abs(AUX(4, i) - y_[i]);
+            if (delt_ <= prmt_[3]) return true;  // 28: result values are good
+            if (ihlf_ >= 10) return false;       // 25 -> 36
+            for (std::size_t i = 0; i < n_; ++i) AUX(4, i) = AUX(5, i);  // 26-27
+            istep_ = istep_ + istep_ - 4;
+            x_ = x_ - h_;
+            iend_ = 0;
+            ++r_.stats.error_halvings;
             halve();
         }
-        if (failed) {  // 36: IHLF = 11
-            r.status = RkgsStatus::step_underflow;
-            r.x = x;
-            r.h = h;
-            r.delt = delt;
-            fct(x);
-            cb.outp(x, y, dery, 11);
-            return r;
-        }
-        // Label 28: accept the double step.
-        fct(x);
-        cb.accepted(x);
-        ++r.stats.accepted_steps;
-        for (std::size_t i = 0; i < n; ++i) {
-            AUX(1, i) = y[i];
-            AUX(2, i) = dery[i];
+    }
+
+    // Labels 28-31: accept the double step, report its midpoint; true = outp asked to stop.
+    bool accept() {
+        fct(x_);
+        cb_.accepted(x_);
+        ++r_.stats.accepted_steps;
+        for (std::size_t i = 0; i < n_; ++i) {
+            AUX(1, i) = y_[i];
+            AUX(2, i) = dery_[i];
             AUX(3, i) = AUX(6, i);
-            y[i] = AUX(5, i);
-            dery[i] = AUX(7, i);
+            y_[i] = AUX(5, i);
+            dery_[i] = AUX(7, i);
         }
-        if (cb.outp(x - h, y, dery, ihlf)) {
-            r.status = RkgsStatus::stopped;
-            break;
+        if (cb_.outp(x_ - h_, y_, dery_, ihlf_)) return true;
+        for (std::size_t i = 0; i < n_; ++i) {  // 30-31
+            y_[i] = AUX(1, i);
+            dery_[i] = AUX(2, i);
         }
-        for (std::size_t i = 0; i < n; ++i) {  // 30-31
-            y[i] = AUX(1, i);
-            dery[i] = AUX(2, i);
-        }
-        irec = ihlf;
-        if (iend > 0) {  // -> 39
-            cb.outp(x, y, dery, ihlf);
-            break;
-        }
-        // Label 32: the increment gets doubled.
-        ihlf = ihlf - 1;
-        istep = istep / 2;
-        h = h + h;
-        if (ihlf >= 0) {
-            const int imod = istep / 2;  // 33
-            if (istep == imod + imod && delt <= .02 * prmt[3]) {  // 34-35
-                ihlf = ihlf - 1;
-                istep = istep / 2;
-                h = h + h;
+        return false;
+    }
+
+    // Label 32: the increment gets doubled (twice when the error was small, labels 33-35).
+    void double_increment() {
+        ihlf_ = ihlf_ - 1;
+        istep_ = istep_ / 2;
+        h_ = h_ + h_;
+        if (ihlf_ >= 0) {
+            const int imod = istep_ / 2;                               // 33
+            if (istep_ == imod + imod && delt_ <= .02 * prmt_[3]) {  // 34-35
+                ihlf_ = ihlf_ - 1;
+                istep_ = istep_ / 2;
+                h_ = h_ + h_;
             }
         }
     }
-    r.x = x;
-    r.h = h;
-    r.delt = delt;
-    return r;
+
+    const double (&prmt_)[4];
+    std::vector<double>& y_;
+    std::vector<double>& dery_;
+    Callbacks& cb_;
+    const std::size_t n_;
+    std::vector<double> aux_;
+    RkgsResult r_;
+    double x_ = 0, h_ = 0, delt_ = 0;
+    int ihlf_ = -1, istep_ = 0, iend_ = 0;
+};
+
+}  // namespace detail
+
+// prmt = {PRMT(1), PRMT(2), PRMT(3), PRMT(4)}. `dery` holds the error weights on entry (sum 1).
+template <class Callbacks>
+RkgsResult rkgs(const double (&prmt)[4], std::vector<double>& y, std::vector<double>& dery, Callbacks& cb) {
+    return detail::Rkgs<Callbacks>(prmt, y, dery, cb).run();
 }
 
 }  // namespace sweep::models::train
