@@ -9,6 +9,7 @@ set(SWEEP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with h5py and pandas")
 foreach(dir support unit cli e2e fuzz golden)
   add_subdirectory(${dir})
 endforeach()
+add_subdirectory(models/common)
 foreach(model IN LISTS SWEEP_PRESENT_MODELS)  # each model built has its tests
   add_subdirectory(models/${model})
 endforeach()

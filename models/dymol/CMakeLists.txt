@@ -10,4 +10,4 @@ sweep_add_model(dymol
     src/declarations.cpp
     src/card_deck.cpp
     src/model.cpp
-  LINK_PRIVATE HDF5::HDF5)
+  LINK_PRIVATE HDF5::HDF5 sweep_models_common)

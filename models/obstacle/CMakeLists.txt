@@ -13,7 +13,7 @@ add_library(sweep_model_obstacle STATIC
   src/importer_vehicle.cpp
   src/model.cpp)
 target_include_directories(sweep_model_obstacle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sweep_model_obstacle PUBLIC sweep_model_api Eigen3::Eigen PRIVATE sweep_warnings)
+target_link_libraries(sweep_model_obstacle PUBLIC sweep_model_api Eigen3::Eigen PRIVATE sweep_models_common sweep_warnings)
 target_compile_features(sweep_model_obstacle PUBLIC cxx_std_20)
 # The numerical sources: no errno from the math functions (sqrt becomes one instruction, no call
 # for the errno of a negative argument; cos/sin/atan are pure to the optimizer), and copy loops

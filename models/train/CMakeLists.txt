@@ -11,4 +11,5 @@ sweep_add_model(train
     src/printed_value.cpp
     src/deck.cpp
     src/declarations.cpp
-    src/model.cpp)
+    src/model.cpp
+  LINK_PRIVATE sweep_models_common)

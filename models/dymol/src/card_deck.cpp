@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "models/common/fortran_cards.hpp"
 #include "models/dymol/declarations.hpp"
 #include "models/dymol/params.hpp"
 #include "sweep/error.hpp"
@@ -17,78 +18,49 @@ namespace {
 constexpr double max_crossing_records = 1e6;  // grade-crossing profile records a deck may ask for
 
 using nlohmann::json;
+namespace fortran = sweep::models::fortran;
 
-std::string strip_blanks(const std::string& s) {
-    std::string out;
-    for (char c : s) if (c != ' ' && c != '\t' && c != '\r') out += c;
-    return out;
-}
+std::string trim(const std::string& s) { return std::string(fortran::trimmed(s)); }
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
+// The deck's cards, padded to 80 columns as a card is; blanks inside a field are ignored (BN).
 class CardReader {
 public:
-    CardReader(const std::string& text, std::string file) : file_(std::move(file)) {
-        std::stringstream in(text);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (!line.empty() && line.back() == '\r') line.pop_back();
-            lines_.push_back(line);
-        }
-    }
+    CardReader(const std::string& text, std::string file) : deck_(text, std::move(file)) {}
 
-    bool at_end() const {
-        for (std::size_t i = next_; i < lines_.size(); ++i) if (!trim(lines_[i]).empty()) return false;
-        return true;
-    }
+    bool at_end() const { return deck_.only_blanks_left(); }
 
     // Next card, padded to 80 columns.
     const std::string& card(const std::string& what) {
-        if (next_ >= lines_.size()) {
-            throw FileInputError(file_, "line " + std::to_string(next_ + 1), "unexpected end of deck (expected " + what + ")");
-        }
-        current_ = lines_[next_++];
+        if (deck_.exhausted()) deck_.fail_at(deck_.line() + 1, "unexpected end of deck (expected " + what + ")");
+        current_ = deck_.next();
         if (current_.size() < 80) current_.resize(80, ' ');
         what_ = what;
         return current_;
     }
-    std::size_t line() const { return next_; }
+    std::size_t line() const { return deck_.line(); }
 
-    std::string field(int first_col, int width) const { return current_.substr(static_cast<std::size_t>(first_col - 1), static_cast<std::size_t>(width)); }
+    std::string field(int first_col, int width) const { return std::string(fortran::field(current_, first_col, width)); }
 
     double real(int first_col, int width, int decimals, const char* name) const {
-        try {
-            return fortran_real(field(first_col, width), decimals);
-        } catch (const std::invalid_argument&) {
-            fail(name, first_col, width, "a real number");
-        }
+        const auto v = fortran::read_real(fortran::field(current_, first_col, width), decimals);
+        if (!v) fail(name, first_col, width, "a real number");
+        return *v;
     }
     long long integer(int first_col, int width, const char* name) const {
-        try {
-            return fortran_integer(field(first_col, width));
-        } catch (const std::invalid_argument&) {
-            fail(name, first_col, width, "an integer");
-        }
+        const auto v = fortran::read_integer(fortran::field(current_, first_col, width));
+        if (!v) fail(name, first_col, width, "an integer");
+        return *v;
     }
     [[noreturn]] void fail(const char* name, int first_col, int width, const char* expected) const {
-        throw FileInputError(file_, "line " + std::to_string(next_),
-                             what_ + ", columns " + std::to_string(first_col) + "-" + std::to_string(first_col + width - 1) +
-                                 " (" + name + "): expected " + expected + ", got \"" + trim(field(first_col, width)) + "\"");
+        deck_.fail(what_ + ", columns " + std::to_string(first_col) + "-" + std::to_string(first_col + width - 1) + " (" +
+                   name + "): expected " + expected + ", got \"" + trim(field(first_col, width)) + "\"");
     }
-    [[noreturn]] void fail(const std::string& message) const { fail_at(next_, message); }
+    [[noreturn]] void fail(const std::string& message) const { deck_.fail(message); }
     // About a card read earlier (its line() then).
-    [[noreturn]] void fail_at(std::size_t line, const std::string& message) const {
-        throw FileInputError(file_, "line " + std::to_string(line), message);
-    }
+    [[noreturn]] void fail_at(std::size_t line, const std::string& message) const { deck_.fail_at(line, message); }
 
 private:
-    std::string file_;
-    std::vector<std::string> lines_;
-    std::size_t next_ = 0;
+    fortran::CardDeck deck_;
     std::string current_;
     std::string what_;
 };
@@ -311,53 +283,6 @@ DeckCase read_case(CardReader& r) {
 }
 
 }  // namespace
-
-double fortran_real(const std::string& field, int implied_decimals) {
-    const std::string s = strip_blanks(field);
-    if (s.empty()) return 0.0;
-    // Split mantissa and exponent: "1.5E+02", "1.5D2", "1.5+02".
-    std::size_t exp_at = std::string::npos;
-    for (std::size_t i = 1; i < s.size(); ++i) {
-        const char ch = static_cast<char>(std::toupper(static_cast<unsigned char>(s[i])));
-        if (ch == 'E' || ch == 'D' || ((ch == '+' || ch == '-') && std::isdigit(static_cast<unsigned char>(s[i - 1])))) {
-            exp_at = i;
-            break;
-        }
-    }
-    std::string mantissa = s.substr(0, exp_at);
-    long exponent = 0;
-    if (exp_at != std::string::npos) {
-        std::string e = s.substr(exp_at);
-        if (e[0] == 'E' || e[0] == 'e' || e[0] == 'D' || e[0] == 'd') e = e.substr(1);
-        char* end = nullptr;
-        if (e.empty()) throw std::invalid_argument("exponent");
-        exponent = std::strtol(e.c_str(), &end, 10);
-        if (*end != '\0') throw std::invalid_argument("exponent");
-    }
-    bool digits = false, point = false;
-    for (std::size_t i = 0; i < mantissa.size(); ++i) {
-        const char ch = mantissa[i];
-        if (std::isdigit(static_cast<unsigned char>(ch))) digits = true;
-        else if (ch == '.' && !point) point = true;
-        else if (!((ch == '+' || ch == '-') && i == 0)) throw std::invalid_argument("mantissa");
-    }
-    if (!digits) throw std::invalid_argument("mantissa");
-    double value = std::strtod(mantissa.c_str(), nullptr);
-    if (!point) value /= std::pow(10.0, implied_decimals);  // Fw.d: no point means d implied decimals
-    if (exponent != 0) value *= std::pow(10.0, static_cast<double>(exponent));
-    return value;
-}
-
-long long fortran_integer(const std::string& field) {
-    const std::string s = strip_blanks(field);
-    if (s.empty()) return 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (!(std::isdigit(static_cast<unsigned char>(s[i])) || ((s[i] == '+' || s[i] == '-') && i == 0 && s.size() > 1))) {
-            throw std::invalid_argument("integer");
-        }
-    }
-    return std::stoll(s);
-}
 
 std::vector<DeckCase> read_deck(const std::string& text, const std::string& file_name) {
     CardReader reader(text, file_name);

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "models/common/fortran_cards.hpp"
 #include "models/obstacle/importer.hpp"
 #include "models/obstacle/plugin.hpp"
 #include "sweep/error.hpp"
@@ -17,6 +18,8 @@
 
 namespace sweep::obstacle {
 namespace {
+
+namespace fortran = sweep::models::fortran;
 
 // The values of one READ, with the line each came from (a READ may span several records).
 template <class T>
@@ -26,30 +29,23 @@ struct Values {
     const T& operator[](std::size_t i) const { return values[i]; }
 };
 
+// The vehicle file's READs: format 3A5 for the title, 10I2 and 10F7.2 for the numbers, a READ of
+// more values than one record holds continuing on the next. Blanks inside a field are refused.
 class CardReader {
 public:
-    CardReader(const std::string& text, std::string file) : file_(std::move(file)) {
-        std::istringstream in(text);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (!line.empty() && line.back() == '\r') line.pop_back();
-            lines_.push_back(line);
-        }
-    }
+    CardReader(const std::string& text, std::string file) : deck_(text, std::move(file)) {}
 
     std::string title() {
         const std::string& l = next("the title (format 3A5)");
-        std::string t = l.substr(0, std::min<std::size_t>(15, l.size()));
-        while (!t.empty() && t.back() == ' ') t.pop_back();
-        return t;
+        return std::string(trailing_blanks_removed(fortran::field(l, 1, 15)));
     }
     Values<int> integers(std::size_t n, const char* what) {
         Values<int> out;
         while (out.values.size() < n) {
             const std::string& l = next(what);
-            for (std::size_t f = 0; f < 10 && out.values.size() < n; ++f) {
-                out.values.push_back(integer_field(l, f * 2, 2, what));
-                out.lines.push_back(line_);
+            for (int f = 0; f < 10 && out.values.size() < n; ++f) {
+                out.values.push_back(integer_field(l, 1 + 2 * f, 2, what));
+                out.lines.push_back(deck_.line());
             }
         }
         return out;
@@ -58,60 +54,43 @@ public:
         Values<double> out;
         while (out.values.size() < n) {
             const std::string& l = next(what);
-            for (std::size_t f = 0; f < 10 && out.values.size() < n; ++f) {
-                out.values.push_back(real_field(l, f * 7, 7, what));
-                out.lines.push_back(line_);
+            for (int f = 0; f < 10 && out.values.size() < n; ++f) {
+                out.values.push_back(real_field(l, 1 + 7 * f, 7, what));
+                out.lines.push_back(deck_.line());
             }
         }
         return out;
     }
-    [[noreturn]] void fail(const std::string& message) const { fail_at(line_, message); }
-    [[noreturn]] void fail_at(std::size_t line, const std::string& message) const {
-        throw FileInputError(file_, "line " + std::to_string(line), message);
-    }
+    [[noreturn]] void fail(const std::string& message) const { deck_.fail(message); }
+    [[noreturn]] void fail_at(std::size_t line, const std::string& message) const { deck_.fail_at(line, message); }
 
 private:
+    static std::string_view trailing_blanks_removed(std::string_view s) {
+        while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+        return s;
+    }
     const std::string& next(const char* what) {
-        if (line_ >= lines_.size()) {
-            ++line_;
-            fail(std::string("unexpected end of file (expected ") + what + ")");
-        }
-        return lines_[line_++];
+        if (deck_.exhausted()) deck_.fail_at(deck_.line() + 1, std::string("unexpected end of file (expected ") + what + ")");
+        return deck_.next();
     }
-    static std::string field(const std::string& l, std::size_t start, std::size_t width) {
-        if (start >= l.size()) return "";
-        std::string s = l.substr(start, width);
-        const auto a = s.find_first_not_of(' ');
-        if (a == std::string::npos) return "";
-        return s.substr(a, s.find_last_not_of(' ') - a + 1);
+    [[noreturn]] void fail_field(const std::string& l, int first, int width, const char* expected, const char* format,
+                                 const char* what) const {
+        fail(std::string("expected ") + expected + " in columns " + std::to_string(first) + "-" +
+             std::to_string(first + width - 1) + " (format " + format + ", " + what + "), got \"" +
+             std::string(fortran::trimmed(fortran::field(l, first, width))) + "\"");
     }
-    int integer_field(const std::string& l, std::size_t start, std::size_t width, const char* what) const {
-        const std::string s = field(l, start, width);
-        if (s.empty()) return 0;
-        std::size_t used = 0;
-        int v = 0;
-        try { v = std::stoi(s, &used); } catch (...) { used = 0; }
-        if (used != s.size())
-            fail("expected an integer in columns " + std::to_string(start + 1) + "-" + std::to_string(start + width) +
-                 " (format I2, " + what + "), got \"" + s + "\"");
-        return v;
+    int integer_field(const std::string& l, int first, int width, const char* what) const {
+        const auto v = fortran::read_integer(fortran::field(l, first, width), fortran::Blanks::rejected);
+        if (!v) fail_field(l, first, width, "an integer", "I2", what);
+        return static_cast<int>(*v);
     }
-    double real_field(const std::string& l, std::size_t start, std::size_t width, const char* what) const {
-        const std::string s = field(l, start, width);
-        if (s.empty()) return 0.0;
-        std::size_t used = 0;
-        double v = 0.0;
-        try { v = std::stod(s, &used); } catch (...) { used = 0; }
-        if (used != s.size() || !std::isfinite(v))
-            fail("expected a number in columns " + std::to_string(start + 1) + "-" + std::to_string(start + width) +
-                 " (format F7.2, " + what + "), got \"" + s + "\"");
-        if (s.find('.') == std::string::npos) v /= 100.0;  // F7.2: two implied decimals
-        return v;
+    double real_field(const std::string& l, int first, int width, const char* what) const {
+        const auto v = fortran::read_real(fortran::field(l, first, width), 2, fortran::Blanks::rejected);
+        if (!v || !std::isfinite(*v)) fail_field(l, first, width, "a number", "F7.2", what);
+        return *v;
     }
 
-    std::string file_;
-    std::vector<std::string> lines_;
-    std::size_t line_ = 0;
+    fortran::CardDeck deck_;
 };
 
 // "(3)": a FORTRAN array index.
@@ -134,6 +113,80 @@ void check_range(const CardReader& r, const Values<double>& values, std::size_t 
 nlohmann::json flags(int first, int second, bool bogie) {
     if (bogie) return nlohmann::json::array({first != 0, second != 0});
     return first != 0;
+}
+
+// The per-support READs SFLAG .. EQUILF, each value held to its declared range.
+struct Supports {
+    Values<int> sflag, ip, ib;
+    Values<double> effrad, ell, bwidth, balmu, balmd, equilf;
+
+    nlohmann::json at(std::size_t i, const char* name) const {
+        const bool bogie = sflag[i] == 1;
+        nlohmann::json s = {{"name", name},
+                            {"x_in", ell[i]},
+                            {"radius_in", effrad[i]},
+                            {"load_lb", equilf[i]},
+                            {"powered", flags(ip[2 * i], ip[2 * i + 1], bogie)},
+                            {"braked", flags(ib[2 * i], ib[2 * i + 1], bogie)}};
+        if (bogie) s["bogie"] = {{"width_in", bwidth[i]}, {"limit_up_deg", balmu[i]}, {"limit_down_deg", balmd[i]}};
+        return s;
+    }
+};
+
+Supports read_supports(CardReader& r, std::size_t n) {
+    Supports s;
+    s.sflag = r.integers(n, "SFLAG");
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.sflag[i] != 0 && s.sflag[i] != 1)
+            r.fail_at(s.sflag.lines[i],
+                      "SFLAG(" + std::to_string(i + 1) + ") = " + std::to_string(s.sflag[i]) + " (expected 0 or 1)");
+    }
+    s.ip = r.integers(2 * n, "IP");
+    s.ib = r.integers(2 * n, "IB");
+    s.effrad = r.reals(n, "EFFRAD");
+    s.ell = r.reals(n, "ELL");
+    s.bwidth = r.reals(n, "BWIDTH");
+    s.balmu = r.reals(n, "BALMU");
+    s.balmd = r.reals(n, "BALMD");
+    s.equilf = r.reals(n, "EQUILF");
+    for (std::size_t i = 0; i < n; ++i) {  // supports 1, 2: the prime mover's; 3: the trailer's
+        const std::string k = index_text(i + 1);
+        const std::string pattern = i < 2 ? "vehicle.supports[]" : "vehicle.trailer.support";
+        const std::string path = i < 2 ? "vehicle.supports[" + std::to_string(i) + "]" : pattern;
+        check_range(r, s.effrad, i, "EFFRAD" + k, pattern + ".radius_in", path + ".radius_in");
+        if (s.sflag[i] == 1) {
+            check_range(r, s.bwidth, i, "BWIDTH" + k, pattern + ".bogie.width_in", path + ".bogie.width_in");
+            check_range(r, s.balmu, i, "BALMU" + k, pattern + ".bogie.limit_up_deg", path + ".bogie.limit_up_deg");
+            check_range(r, s.balmd, i, "BALMD" + k, pattern + ".bogie.limit_down_deg", path + ".bogie.limit_down_deg");
+        }
+        check_range(r, s.equilf, i, "EQUILF" + k, pattern + ".load_lb", path + ".load_lb");
+    }
+    return s;
+}
+
+nlohmann::json read_profile(CardReader& r, int count, const char* what) {
+    const auto xy = r.reals(2 * static_cast<std::size_t>(count), what);
+    nlohmann::json points = nlohmann::json::array();
+    for (int i = 0; i < count; ++i) points.push_back({{"x_in", xy[2 * i]}, {"z_in", xy[2 * i + 1]}});
+    return points;
+}
+
+// TEXT Table III.A.1 line 19 (the READ statement is lost in the OCR): a tracked vehicle's
+// sprockets and idlers, supports 4 and 5.
+nlohmann::json read_spridlers(CardReader& r) {
+    const auto sf = r.integers(6, "SFLAG, IP, IB of supports 4 and 5");
+    const auto sp = r.reals(6, "ELL, ZS, EFFRAD of supports 4 and 5");
+    for (std::size_t k = 0; k < 2; ++k) {
+        const std::string j = index_text(k + 4), path = "vehicle.spridlers[" + std::to_string(k) + "]";
+        check_range(r, sp, 3 * k + 1, "ZS" + j, "vehicle.spridlers[].z_in", path + ".z_in");
+        check_range(r, sp, 3 * k + 2, "EFFRAD" + j, "vehicle.spridlers[].radius_in", path + ".radius_in");
+    }
+    nlohmann::json spridlers = nlohmann::json::array();
+    for (int k = 0; k < 2; ++k)
+        spridlers.push_back({{"name", k == 0 ? "front sprocket/idler" : "rear sprocket/idler"},
+                             {"x_in", sp[3 * k]}, {"z_in", sp[3 * k + 1]}, {"radius_in", sp[3 * k + 2]},
+                             {"powered", sf[3 * k + 1] != 0}, {"braked", sf[3 * k + 2] != 0}});
+    return spridlers;
 }
 
 }  // namespace
@@ -159,31 +212,7 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
     const auto hitch = r.reals(2, "REFHT1, HTCHF2");
     check_range(r, hitch, 0, "REFHT1", "vehicle.hitch_height_in", "vehicle.hitch_height_in");
     if (trailer) check_range(r, hitch, 1, "HTCHF2", "vehicle.trailer.tongue_weight_lb", "vehicle.trailer.tongue_weight_lb");
-    const auto sflag = r.integers(n, "SFLAG");
-    for (std::size_t i = 0; i < n; ++i) {
-        if (sflag[i] != 0 && sflag[i] != 1)
-            r.fail_at(sflag.lines[i], "SFLAG(" + std::to_string(i + 1) + ") = " + std::to_string(sflag[i]) + " (expected 0 or 1)");
-    }
-    const auto ip = r.integers(2 * n, "IP");
-    const auto ib = r.integers(2 * n, "IB");
-    const auto effrad = r.reals(n, "EFFRAD");
-    const auto ell = r.reals(n, "ELL");
-    const auto bwidth = r.reals(n, "BWIDTH");
-    const auto balmu = r.reals(n, "BALMU");
-    const auto balmd = r.reals(n, "BALMD");
-    const auto equilf = r.reals(n, "EQUILF");
-    for (std::size_t i = 0; i < n; ++i) {  // supports 1, 2: the prime mover's; 3: the trailer's
-        const std::string k = index_text(i + 1);
-        const std::string pattern = i < 2 ? "vehicle.supports[]" : "vehicle.trailer.support";
-        const std::string path = i < 2 ? "vehicle.supports[" + std::to_string(i) + "]" : pattern;
-        check_range(r, effrad, i, "EFFRAD" + k, pattern + ".radius_in", path + ".radius_in");
-        if (sflag[i] == 1) {
-            check_range(r, bwidth, i, "BWIDTH" + k, pattern + ".bogie.width_in", path + ".bogie.width_in");
-            check_range(r, balmu, i, "BALMU" + k, pattern + ".bogie.limit_up_deg", path + ".bogie.limit_up_deg");
-            check_range(r, balmd, i, "BALMD" + k, pattern + ".bogie.limit_down_deg", path + ".bogie.limit_down_deg");
-        }
-        check_range(r, equilf, i, "EQUILF" + k, pattern + ".load_lb", path + ".load_lb");
-    }
+    const Supports supports = read_supports(r, n);
     const auto cgz = r.reals(2, "CGZ1, CGZ2");
     check_range(r, cgz, 0, "CGZ1", "vehicle.cg_height_in", "vehicle.cg_height_in");
     if (trailer) check_range(r, cgz, 1, "CGZ2", "vehicle.trailer.cg_height_in", "vehicle.trailer.cg_height_in");
@@ -196,49 +225,23 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
     const auto npts = r.integers(2, "NPTSC1, NPTSC2");
     if (npts[0] < 1 || npts[0] > 15) r.fail("NPTSC1 = " + std::to_string(npts[0]) + " (expected 1 to 15)");
     if (trailer && (npts[1] < 1 || npts[1] > 15)) r.fail("NPTSC2 = " + std::to_string(npts[1]) + " (expected 1 to 15)");
-    auto profile = [&](int count, const char* what) {
-        const auto xy = r.reals(2 * static_cast<std::size_t>(count), what);
-        json points = json::array();
-        for (int i = 0; i < count; ++i) points.push_back({{"x_in", xy[2 * i]}, {"z_in", xy[2 * i + 1]}});
-        return points;
-    };
-    v["bottom_profile"] = profile(npts[0], "XCLC1, YCLC1 pairs");
+    v["bottom_profile"] = read_profile(r, npts[0], "XCLC1, YCLC1 pairs");
     json trailer_profile;
-    if (nunits == 2) trailer_profile = profile(npts[1], "XCLC2, YCLC2 pairs");
+    if (nunits == 2) trailer_profile = read_profile(r, npts[1], "XCLC2, YCLC2 pairs");
 
-    auto support = [&](std::size_t i, const char* name) {
-        const bool bogie = sflag[i] == 1;
-        json s = {{"name", name}, {"x_in", ell[i]}, {"radius_in", effrad[i]}, {"load_lb", equilf[i]},
-                  {"powered", flags(ip[2 * i], ip[2 * i + 1], bogie)}, {"braked", flags(ib[2 * i], ib[2 * i + 1], bogie)}};
-        if (bogie) s["bogie"] = {{"width_in", bwidth[i]}, {"limit_up_deg", balmu[i]}, {"limit_down_deg", balmd[i]}};
-        return s;
-    };
     v["type"] = nveh == 0 ? "tracked" : "wheeled";
     if (nveh == 0) v["track"] = nfl == 0 ? "girderized" : "flexible";
     v["unit_count"] = nunits;
     v["hitch_height_in"] = hitch[0];
     v["cg_height_in"] = cgz[0];
     v["payload"] = {{"weight_lb", deltw[0]}, {"x_in", dee[0]}, {"z_in", dee[1]}};
-    v["supports"] = json::array({support(0, "front"), support(1, "rear")});
+    v["supports"] = json::array({supports.at(0, "front"), supports.at(1, "rear")});
     if (nunits == 2) {
         v["trailer"] = {{"tongue_weight_lb", hitch[1]}, {"cg_height_in", cgz[1]},
                         {"payload", {{"weight_lb", deltw[1]}, {"x_in", dee[2]}, {"z_in", dee[3]}}},
-                        {"support", support(2, "trailer")}, {"bottom_profile", trailer_profile}};
+                        {"support", supports.at(2, "trailer")}, {"bottom_profile", trailer_profile}};
     }
-    if (nveh == 0) {  // TEXT Table III.A.1 line 19 (the READ statement is lost in the OCR)
-        const auto sf = r.integers(6, "SFLAG, IP, IB of supports 4 and 5");
-        const auto sp = r.reals(6, "ELL, ZS, EFFRAD of supports 4 and 5");
-        for (std::size_t k = 0; k < 2; ++k) {
-            const std::string j = index_text(k + 4), path = "vehicle.spridlers[" + std::to_string(k) + "]";
-            check_range(r, sp, 3 * k + 1, "ZS" + j, "vehicle.spridlers[].z_in", path + ".z_in");
-            check_range(r, sp, 3 * k + 2, "EFFRAD" + j, "vehicle.spridlers[].radius_in", path + ".radius_in");
-        }
-        v["spridlers"] = json::array();
-        for (int k = 0; k < 2; ++k)
-            v["spridlers"].push_back({{"name", k == 0 ? "front sprocket/idler" : "rear sprocket/idler"},
-                                      {"x_in", sp[3 * k]}, {"z_in", sp[3 * k + 1]}, {"radius_in", sp[3 * k + 2]},
-                                      {"powered", sf[3 * k + 1] != 0}, {"braked", sf[3 * k + 2] != 0}});
-    }
+    if (nveh == 0) v["spridlers"] = read_spridlers(r);
     return v;
 }
 

@@ -3,11 +3,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <map>
 
+#include "models/common/fortran_cards.hpp"
 #include "models/train/car_fields.hpp"
 #include "models/train/declarations.hpp"
 #include "models/train/input.hpp"
@@ -18,42 +19,38 @@
 namespace sweep::models::train {
 namespace {
 
+namespace fortran = sweep::models::fortran;
+
+
 class CardReader {
 public:
-    CardReader(std::istream& in, std::string file) : in_(in), file_(std::move(file)) {}
+    CardReader(std::istream& in, std::string file) : deck_(slurp(in), std::move(file)) {}
 
     // The next card (a missing card is an error naming what was expected).
-    std::string next(const std::string& what) {
-        std::string line;
-        if (!std::getline(in_, line)) {
-            throw FileInputError(file_, "line " + std::to_string(line_ + 1),
-                                 "missing card: expected " + what);
-        }
-        ++line_;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line.find('\t') != std::string::npos) fail("tab character in a card image (use spaces)");
-        return line;
+    const std::string& next(const std::string& what) {
+        if (deck_.exhausted()) deck_.fail_at(deck_.line() + 1, "missing card: expected " + what);
+        const std::string& card = deck_.next();
+        if (card.find('\t') != std::string::npos) fail("tab character in a card image (use spaces)");
+        return card;
     }
 
-    [[noreturn]] void fail(const std::string& message) const {
-        throw FileInputError(file_, "line " + std::to_string(line_), message);
-    }
-
-    int line() const { return line_; }
+    [[noreturn]] void fail(const std::string& message) const { deck_.fail(message); }
 
     // Field `k` (0-based) of width `width`: the text, blanks at both ends kept for the checks.
     static std::string field(const std::string& card, std::size_t k, std::size_t width) {
-        const std::size_t begin = k * width;
-        if (begin >= card.size()) return std::string(width, ' ');
-        std::string f = card.substr(begin, width);
+        std::string f(fortran::field(card, static_cast<int>(k * width + 1), static_cast<int>(width)));
         f.resize(width, ' ');
         return f;
     }
 
 private:
-    std::istream& in_;
-    std::string file_;
-    int line_ = 0;
+    static std::string slurp(std::istream& in) {
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+    }
+
+    fortran::CardDeck deck_;
 };
 
 std::string describe_field(const std::string& what, std::size_t k, std::size_t width) {
@@ -84,29 +81,17 @@ std::string significant(const std::string& raw, bool has_point_allowed, const Ca
 int read_i5(const std::string& card, std::size_t k, const CardReader& reader, const std::string& what) {
     const std::string where = describe_field(what, k, 5);
     const std::string text = significant(CardReader::field(card, k, 5), false, reader, where);
-    if (text.empty()) return 0;
-    int value = 0;
-    const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
-    const auto [ptr, ec] = std::from_chars(begin, text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size()) {
-        reader.fail(where + ": expected an integer (I5), got \"" + text + "\"");
-    }
-    return value;
+    const auto value = fortran::read_integer(text, fortran::Blanks::rejected);
+    if (!value) reader.fail(where + ": expected an integer (I5), got \"" + text + "\"");
+    return static_cast<int>(*value);
 }
 
 double read_f10(const std::string& card, std::size_t k, const CardReader& reader, const std::string& what) {
     const std::string where = describe_field(what, k, 10);
-    std::string text = significant(CardReader::field(card, k, 10), true, reader, where);
-    if (text.empty()) return 0.0;
-    std::replace(text.begin(), text.end(), 'D', 'E');
-    std::replace(text.begin(), text.end(), 'd', 'E');
-    if (text[0] == '+') text.erase(0, 1);
-    double value = 0.0;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
-        reader.fail(where + ": expected a number (F10.0), got \"" + text + "\"");
-    }
-    return value;
+    const std::string text = significant(CardReader::field(card, k, 10), true, reader, where);
+    const auto value = fortran::read_real(text, 0, fortran::Blanks::rejected);
+    if (!value || !std::isfinite(*value)) reader.fail(where + ": expected a number (F10.0), got \"" + text + "\"");
+    return *value;
 }
 
 // A value held to the range `sweep models train` declares for `pattern` ("consist[].weight_kips"),

@@ -20,22 +20,6 @@ std::string slurp(const std::filesystem::path& p) {
     return s.str();
 }
 
-TEST(DymolDeck, FortranFields) {
-    EXPECT_EQ(fortran_real("     528.0", 3), 528.0);
-    EXPECT_EQ(fortran_real("          ", 3), 0.0);
-    EXPECT_EQ(fortran_real("  150", 3), 0.15);     // F5.3 without a point: 3 implied decimals
-    EXPECT_EQ(fortran_real(" 0.25", 3), 0.25);
-    EXPECT_EQ(fortran_real("    -180.0", 3), -180.0);
-    EXPECT_EQ(fortran_real("   1.5E+02", 3), 150.0);
-    EXPECT_EQ(fortran_real("    1.5D2 ", 3), 150.0);
-    EXPECT_EQ(fortran_real("  1.5+02", 2), 150.0);
-    EXPECT_EQ(fortran_real(" 1 2 . 5", 2), 12.5);  // blanks are ignored (BN)
-    EXPECT_THROW(fortran_real("  abc", 2), std::invalid_argument);
-    EXPECT_EQ(fortran_integer("         2"), 2);
-    EXPECT_EQ(fortran_integer("          "), 0);
-    EXPECT_THROW(fortran_integer("       2.5"), std::invalid_argument);
-}
-
 TEST(DymolDeck, CrossingDeckBecomesAStudy) {
     const auto study = deck_study(dymol_test::data_dir() / "crossing_30mph_deck.dat");
     EXPECT_EQ(study.at("model"), "dymol");

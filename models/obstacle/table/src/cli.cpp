@@ -15,8 +15,11 @@
 #include "models/obstacle/table/nrmm_table.hpp"
 #include "models/obstacle/table/table_reader.hpp"
 #include "sweep/error.hpp"
+#include "models/common/number_text.hpp"
 
 namespace sweep::obstacle_table {
+
+using models::fixed;
 
 namespace {
 
@@ -46,12 +49,6 @@ std::string read_text(const std::string& file) {
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
-}
-
-std::string fixed(double v, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
 }
 
 // NRMM reads every row as a value: a failed or flagged cell must not reach it unmarked.

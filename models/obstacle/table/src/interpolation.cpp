@@ -7,16 +7,13 @@
 
 #include "sweep/error.hpp"
 #include "sweep/units.hpp"
+#include "models/common/number_text.hpp"
 
 namespace sweep::obstacle_table {
 
-namespace {
+using models::fixed;
 
-std::string fixed(double v, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
-}
+namespace {
 
 // The bracketing interval of `q` on an ascending axis and the weight of its upper end.
 struct Bracket {

@@ -3,10 +3,13 @@
 
 #include <cmath>
 
-#include "models/obstacle/table/fortran_io.hpp"
+#include "models/common/number_text.hpp"
 #include "sweep/units.hpp"
 
 namespace sweep::obstacle_table {
+
+using models::fortran_f;
+using models::fortran_i;
 
 namespace {
 

@@ -9,8 +9,11 @@
 
 #include "models/obstacle/table/nrmm_table.hpp"
 #include "sweep/error.hpp"
+#include "models/common/number_text.hpp"
 
 namespace sweep::obstacle_table {
+
+using models::general;
 
 namespace {
 
@@ -18,12 +21,6 @@ constexpr const char* height_param = "obstacle.height_in";
 constexpr const char* angle_param = "obstacle.approach_angle_deg";
 constexpr const char* width_param = "obstacle.width_in";
 constexpr const char* grade_param = "grade_percent";
-
-std::string number_text(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", v);
-    return buffer;
-}
 
 // A parameter per row: its /runs column when swept, else the value in the study's base.
 std::vector<double> parameter_values(const ResultsTable& results, const std::string& file, const std::string& path,
@@ -73,7 +70,7 @@ Axis axis_of(const std::vector<double>& per_row) {
 }
 
 std::string node_text(double h, double a, double w) {
-    return "height " + number_text(h) + " in, angle " + number_text(a) + " deg, width " + number_text(w) + " in";
+    return "height " + general(h) + " in, angle " + general(a) + " deg, width " + general(w) + " in";
 }
 
 std::string one_line(std::string text) {
@@ -162,8 +159,8 @@ NrmmTable table_from_results(const ResultsTable& results, const std::string& fil
     for (std::size_t r = 1; r < rows; ++r) {
         if (grades[r] != grades[0]) {
             throw FileInputError(file, "/runs/grade_percent",
-                                 "the runs have more than one grade (" + number_text(grades[0]) + " and " +
-                                     number_text(grades[r]) + " %): write one table per grade");
+                                 "the runs have more than one grade (" + general(grades[0]) + " and " +
+                                     general(grades[r]) + " %): write one table per grade");
         }
     }
 

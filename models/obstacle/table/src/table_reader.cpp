@@ -10,8 +10,11 @@
 
 #include "sweep/error.hpp"
 #include "sweep/units.hpp"
+#include "models/common/number_text.hpp"
 
 namespace sweep::obstacle_table {
+
+using models::fixed;
 
 namespace {
 
@@ -67,12 +70,6 @@ bool contains_word(const std::vector<std::string>& words, std::string_view w) {
     return std::find(words.begin(), words.end(), w) != words.end();
 }
 
-std::string fixed(double v, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
-}
-
 std::string trimmed(std::string_view line) {
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos) return {};
@@ -112,9 +109,7 @@ SortedAxis sort_axis(const std::vector<double>& values, const std::vector<int>& 
     return axis;
 }
 
-}  // namespace
-
-LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
+std::vector<std::string> split_lines(std::string_view text) {
     std::vector<std::string> lines;
     for (std::size_t start = 0; start <= text.size();) {
         std::size_t end = text.find('\n', start);
@@ -124,9 +119,19 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
         lines.push_back(std::move(line));
         start = end + 1;
     }
-    auto where = [](std::size_t index) { return "line " + std::to_string(index + 1); };
+    return lines;
+}
 
-    // Counts and the column header.
+std::string where(std::size_t index) { return "line " + std::to_string(index + 1); }
+
+// The grid's shape, read from the integers before the column header.
+struct GridCounts {
+    std::size_t header = 0;  // index of the header line
+    std::size_t nh = 0, na = 0, nw = 0;
+};
+
+// Counts and the column header.
+GridCounts read_counts(const std::vector<std::string>& lines, const std::string& file) {
     std::vector<long long> counts;
     std::size_t header = lines.size();
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -163,11 +168,35 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
                                  std::string(names[k]) + " = " + std::to_string(counts[k]) + ": expected 1 to 1000");
         }
     }
-    const auto nh = static_cast<std::size_t>(counts[0]);
-    const auto na = static_cast<std::size_t>(counts[1]);
-    const auto nw = static_cast<std::size_t>(counts[2]);
+    return {header, static_cast<std::size_t>(counts[0]), static_cast<std::size_t>(counts[1]),
+            static_cast<std::size_t>(counts[2])};
+}
 
-    // Rows, flagged rows and message lines.
+// One printed row of six numbers: the values (or asterisks) and the grid point.
+Entry value_row(const std::vector<std::string>& words, const std::vector<std::optional<double>>& values,
+                const std::string& file, std::size_t i) {
+    if (!values[3] || !values[4] || !values[5]) {
+        throw FileInputError(file, where(i), "HOVALS, AVALS and WVALS must be numbers (found '" + words[3] + " " +
+                                                 words[4] + " " + words[5] + "')");
+    }
+    Entry entry;
+    entry.node.line = static_cast<int>(i + 1);
+    entry.height_in = *values[3];
+    entry.angle_rad = *values[4];
+    entry.width_in = *values[5];
+    if (values[0] && values[1] && values[2]) {
+        entry.node.has_value = true;
+        entry.node.min_clearance_in = *values[0];
+        entry.node.max_force_lb = *values[1];
+        entry.node.mean_force_lb = *values[2];
+    } else {
+        entry.node.note = "a value too wide for its field (printed as asterisks)";
+    }
+    return entry;
+}
+
+// Rows, flagged rows and message lines.
+std::vector<Entry> read_entries(const std::vector<std::string>& lines, std::size_t header, const std::string& file) {
     std::vector<Entry> entries;
     std::string pending_message;
     int pending_line = 0;
@@ -190,34 +219,19 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
         }
         std::vector<std::optional<double>> values;
         for (const auto& w : words) values.push_back(number_of(w));
-        Entry entry;
-        entry.node.line = static_cast<int>(i + 1);
         if (words.size() == 6 && !pending_message.empty()) {
             throw FileInputError(file, where(i),
                                  "expected the identification line (OBH OBAA OBW GRADE) after '" + pending_message +
                                      "', found 6 numbers");
         }
         if (words.size() == 6) {
-            if (!values[3] || !values[4] || !values[5]) {
-                throw FileInputError(file, where(i), "HOVALS, AVALS and WVALS must be numbers (found '" + words[3] +
-                                                         " " + words[4] + " " + words[5] + "')");
-            }
-            entry.height_in = *values[3];
-            entry.angle_rad = *values[4];
-            entry.width_in = *values[5];
-            if (values[0] && values[1] && values[2]) {
-                entry.node.has_value = true;
-                entry.node.min_clearance_in = *values[0];
-                entry.node.max_force_lb = *values[1];
-                entry.node.mean_force_lb = *values[2];
-            } else {
-                entry.node.note = "a value too wide for its field (printed as asterisks)";
-            }
+            entries.push_back(value_row(words, values, file, i));
         } else if (words.size() == 4 && !pending_message.empty()) {
             if (!values[0] || !values[1] || !values[2]) {
                 throw FileInputError(file, where(i), "expected OBH OBAA OBW GRADE as numbers after '" +
                                                          pending_message + "'");
             }
+            Entry entry;
             entry.height_in = std::fabs(*values[0]);
             entry.angle_rad = *values[1] * units::deg_to_rad;
             entry.width_in = *values[2];
@@ -225,67 +239,100 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
             entry.node.line = pending_line;
             pending_message.clear();
             pending_line = 0;
+            entries.push_back(std::move(entry));
         } else {
             throw FileInputError(file, where(i),
                                  "expected 6 numbers (CLRMIN FOOMAX FOO HOVALS AVALS WVALS), found " +
                                      std::to_string(words.size()) + " word(s): '" + line + "'");
         }
-        entries.push_back(std::move(entry));
     }
     if (!pending_message.empty()) {
         throw FileInputError(file, "line " + std::to_string(pending_line),
                              "'" + pending_message + "' is not followed by an identification line (OBH OBAA OBW GRADE)");
     }
-    const std::size_t expected = nh * na * nw;
+    return entries;
+}
+
+// The grid value of each index, taken from the first printed row at it (a row with a value or
+// asterisks first, a message row only where no such row exists), with the line it came from.
+struct GridValues {
+    std::vector<std::optional<double>> hv, av, wv;
+    std::vector<int> hl, al, wl;
+};
+
+GridValues grid_values(const std::vector<Entry>& entries, const GridCounts& c) {
+    GridValues g{std::vector<std::optional<double>>(c.nh), std::vector<std::optional<double>>(c.na),
+                 std::vector<std::optional<double>>(c.nw), std::vector<int>(c.nh), std::vector<int>(c.na),
+                 std::vector<int>(c.nw)};
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t k = 0; k < entries.size(); ++k) {
+            const Entry& e = entries[k];
+            if (pass == 0 && !e.node.has_value && e.node.note.find("asterisks") == std::string::npos) continue;
+            const std::size_t ih = k % c.nh, ia = (k / c.nh) % c.na, iw = k / (c.nh * c.na);
+            if (!g.hv[ih]) { g.hv[ih] = e.height_in; g.hl[ih] = e.node.line; }
+            if (!g.av[ia]) { g.av[ia] = e.angle_rad; g.al[ia] = e.node.line; }
+            if (!g.wv[iw]) { g.wv[iw] = e.width_in; g.wl[iw] = e.node.line; }
+        }
+    }
+    return g;
+}
+
+std::string order_note(const GridCounts& c) {
+    return " (rows run height fastest, then angle, then width: NOHGT = " + std::to_string(c.nh) +
+           ", NANG = " + std::to_string(c.na) + ", NWDTH = " + std::to_string(c.nw) + ")";
+}
+
+std::vector<double> plain(const std::vector<std::optional<double>>& v) {
+    std::vector<double> out;
+    for (const auto& x : v) out.push_back(*x);
+    return out;
+}
+
+// Every entry must sit on the grid value of its index.
+void check_on_grid(const std::vector<Entry>& entries, const GridValues& g, const GridCounts& c,
+                   const std::string& file) {
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        const Entry& e = entries[k];
+        const std::size_t ih = k % c.nh, ia = (k / c.nh) % c.na, iw = k / (c.nh * c.na);
+        const std::string at = "line " + std::to_string(e.node.line);
+        if (std::fabs(e.height_in - *g.hv[ih]) > grid_match_tolerance) {
+            throw FileInputError(file, at, "HOVALS " + fixed(e.height_in, 2) + " is not the grid height " +
+                                               fixed(*g.hv[ih], 2) + " in of obstacle " + std::to_string(k + 1) +
+                                               order_note(c));
+        }
+        if (std::fabs(e.angle_rad - *g.av[ia]) > grid_match_tolerance) {
+            throw FileInputError(file, at, "AVALS " + fixed(e.angle_rad, 2) + " is not the grid angle " +
+                                               fixed(*g.av[ia], 2) + " rad of obstacle " + std::to_string(k + 1) +
+                                               order_note(c));
+        }
+        if (std::fabs(e.width_in - *g.wv[iw]) > grid_match_tolerance) {
+            throw FileInputError(file, at, "WVALS " + fixed(e.width_in, 2) + " is not the grid width " +
+                                               fixed(*g.wv[iw], 2) + " in of obstacle " + std::to_string(k + 1) +
+                                               order_note(c));
+        }
+    }
+}
+
+}  // namespace
+
+LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
+    const std::vector<std::string> lines = split_lines(text);
+    const GridCounts c = read_counts(lines, file);
+    std::vector<Entry> entries = read_entries(lines, c.header, file);
+    const std::size_t expected = c.nh * c.na * c.nw;
     if (entries.size() != expected) {
-        throw FileInputError(file, where(header),
-                             "NOHGT x NANG x NWDTH = " + std::to_string(nh) + " x " + std::to_string(na) + " x " +
-                                 std::to_string(nw) + " = " + std::to_string(expected) + " obstacles, but the file has " +
-                                 std::to_string(entries.size()));
+        throw FileInputError(file, where(c.header),
+                             "NOHGT x NANG x NWDTH = " + std::to_string(c.nh) + " x " + std::to_string(c.na) + " x " +
+                                 std::to_string(c.nw) + " = " + std::to_string(expected) +
+                                 " obstacles, but the file has " + std::to_string(entries.size()));
     }
 
     // Grid values per index (from printed rows where possible), then every entry checked against them.
-    std::vector<std::optional<double>> hv(nh), av(na), wv(nw);
-    std::vector<int> hl(nh), al(na), wl(nw);
-    for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t k = 0; k < expected; ++k) {
-            const Entry& e = entries[k];
-            if (pass == 0 && !e.node.has_value && e.node.note.find("asterisks") == std::string::npos) continue;
-            const std::size_t ih = k % nh, ia = (k / nh) % na, iw = k / (nh * na);
-            if (!hv[ih]) { hv[ih] = e.height_in; hl[ih] = e.node.line; }
-            if (!av[ia]) { av[ia] = e.angle_rad; al[ia] = e.node.line; }
-            if (!wv[iw]) { wv[iw] = e.width_in; wl[iw] = e.node.line; }
-        }
-    }
-    auto order_note = [&] {
-        return " (rows run height fastest, then angle, then width: NOHGT = " + std::to_string(nh) +
-               ", NANG = " + std::to_string(na) + ", NWDTH = " + std::to_string(nw) + ")";
-    };
-    auto plain = [](const std::vector<std::optional<double>>& v) {
-        std::vector<double> out;
-        for (const auto& x : v) out.push_back(*x);
-        return out;
-    };
-    const SortedAxis hs = sort_axis(plain(hv), hl, file, "height", "in", order_note());
-    const SortedAxis as = sort_axis(plain(av), al, file, "angle", "rad", order_note());
-    const SortedAxis ws = sort_axis(plain(wv), wl, file, "width", "in", order_note());
-    for (std::size_t k = 0; k < expected; ++k) {
-        const Entry& e = entries[k];
-        const std::size_t ih = k % nh, ia = (k / nh) % na, iw = k / (nh * na);
-        const std::string at = "line " + std::to_string(e.node.line);
-        if (std::fabs(e.height_in - *hv[ih]) > grid_match_tolerance) {
-            throw FileInputError(file, at, "HOVALS " + fixed(e.height_in, 2) + " is not the grid height " +
-                                               fixed(*hv[ih], 2) + " in of obstacle " + std::to_string(k + 1) + order_note());
-        }
-        if (std::fabs(e.angle_rad - *av[ia]) > grid_match_tolerance) {
-            throw FileInputError(file, at, "AVALS " + fixed(e.angle_rad, 2) + " is not the grid angle " +
-                                               fixed(*av[ia], 2) + " rad of obstacle " + std::to_string(k + 1) + order_note());
-        }
-        if (std::fabs(e.width_in - *wv[iw]) > grid_match_tolerance) {
-            throw FileInputError(file, at, "WVALS " + fixed(e.width_in, 2) + " is not the grid width " +
-                                               fixed(*wv[iw], 2) + " in of obstacle " + std::to_string(k + 1) + order_note());
-        }
-    }
+    const GridValues g = grid_values(entries, c);
+    const SortedAxis hs = sort_axis(plain(g.hv), g.hl, file, "height", "in", order_note(c));
+    const SortedAxis as = sort_axis(plain(g.av), g.al, file, "angle", "rad", order_note(c));
+    const SortedAxis ws = sort_axis(plain(g.wv), g.wl, file, "width", "in", order_note(c));
+    check_on_grid(entries, g, c, file);
 
     LegacyTable table;
     table.heights_in = hs.values;
@@ -293,8 +340,9 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
     table.widths_in = ws.values;
     table.nodes.resize(expected);
     for (std::size_t k = 0; k < expected; ++k) {
-        const std::size_t ih = hs.new_index[k % nh], ia = as.new_index[(k / nh) % na], iw = ws.new_index[k / (nh * na)];
-        table.nodes[ih + nh * (ia + na * iw)] = entries[k].node;
+        const std::size_t ih = hs.new_index[k % c.nh], ia = as.new_index[(k / c.nh) % c.na],
+                          iw = ws.new_index[k / (c.nh * c.na)];
+        table.nodes[ih + c.nh * (ia + c.na * iw)] = std::move(entries[k].node);
     }
     return table;
 }

@@ -4,10 +4,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "models/obstacle/table/fortran_io.hpp"
+#include "models/common/fortran_cards.hpp"
 #include "sweep/error.hpp"
+#include "models/common/number_text.hpp"
 
 namespace sweep::obstacle_table {
+
+using models::general;
 
 namespace {
 
@@ -50,27 +53,21 @@ struct LineReader {
     }
 
     double real(std::size_t index, int first, int width, int decimals, const std::string& expected) const {
-        const std::string_view field = fortran_field(line(index, expected), first, width);
-        if (const auto v = read_fortran_real(field, decimals)) return *v;
+        const std::string_view field = models::fortran::field(line(index, expected), first, width);
+        if (const auto v = models::fortran::read_real(field, decimals)) return *v;
         throw FileInputError(file, "line " + std::to_string(index + 1),
                              columns(first, width) + " '" + std::string(field) + "' is not a number (expected " +
                                  expected + ")");
     }
 
     long long integer(std::size_t index, int first, int width, const std::string& expected) const {
-        const std::string_view field = fortran_field(line(index, expected), first, width);
-        if (const auto v = read_fortran_int(field)) return *v;
+        const std::string_view field = models::fortran::field(line(index, expected), first, width);
+        if (const auto v = models::fortran::read_integer(field)) return *v;
         throw FileInputError(file, "line " + std::to_string(index + 1),
                              columns(first, width) + " '" + std::string(field) + "' is not an integer (expected " +
                                  expected + ")");
     }
 };
-
-std::string number_text(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", v);
-    return buffer;
-}
 
 // Distinct values in order of first appearance.
 std::vector<double> distinct(const std::vector<TerrainObstacle>& obstacles, double TerrainObstacle::*member) {
@@ -158,7 +155,7 @@ json terrain_study_fragment(const TerrainFile& terrain, const std::string& file)
     json fragment;
     fragment["model"] = "obstacle";
     std::string description = "obstacle axes imported from the OBS78B terrain file " + file + " (LSIG " +
-                              std::to_string(terrain.lsig) + ", GRADE " + number_text(terrain.grade_percent) + " %, " +
+                              std::to_string(terrain.lsig) + ", GRADE " + general(terrain.grade_percent) + " %, " +
                               std::to_string(obs.size()) + " obstacles";
     if (grid && terrain.counts) {
         const TerrainCounts& c = *terrain.counts;

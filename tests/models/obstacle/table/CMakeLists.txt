@@ -1,7 +1,6 @@
 # Tests of the NRMM obstacle table tools (sweep_obstacle_table): added by
 # tests/models/obstacle/CMakeLists.txt.
 set(obstacle_table_tests
-  test_fortran_io
   test_nrmm_table_format
   test_table_from_results
   test_table_reader

@@ -24,9 +24,4 @@ std::vector<DeckCase> read_deck(const std::string& text, const std::string& file
 // one entry per case (later cases replace every field of the first; fields they lack are null).
 nlohmann::json deck_study(const std::filesystem::path& file);
 
-// Fortran list-free fixed-field reading of one card field, as the card formats do: Fw.d / Ew.d
-// without a decimal point imply d decimals; blanks are ignored; an all-blank field is 0.
-double fortran_real(const std::string& field, int implied_decimals);
-long long fortran_integer(const std::string& field);
-
 }  // namespace sweep::models::dymol
