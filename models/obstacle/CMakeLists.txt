@@ -11,6 +11,7 @@ add_library(sweep_model_obstacle STATIC
   src/crossing.cpp
   src/params.cpp
   src/importer_vehicle.cpp
+  src/declarations.cpp
   src/model.cpp)
 target_include_directories(sweep_model_obstacle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sweep_model_obstacle PUBLIC sweep_model_api Eigen3::Eigen PRIVATE sweep_models_common sweep_warnings)

@@ -92,7 +92,7 @@ std::string number_text(double v) {
 
 // A value read from the card at `line`, held to the range `sweep models dymol` declares for `path`.
 void check_range(const CardReader& r, std::size_t line, const std::string& name, double value, const std::string& path) {
-    if (auto why = declare::out_of_range(declare::declaration(parameter_declarations(), path), value, name, path))
+    if (auto why = declare::out_of_range(declare::declaration(declared_parameters(), path), value, name, path))
         r.fail_at(line, *why);
 }
 

@@ -2,15 +2,15 @@
 
 #include <string>
 
+#include "sweep/output_builder.hpp"
 #include "sweep/parameter_builder.hpp"
 
 namespace sweep::models::dymol {
 namespace {
 
-std::vector<ParameterDecl> build_parameters() {
+// The vehicle: cards 8-20.
+void vehicle_parameters(std::vector<ParameterDecl>& p) {
     using namespace sweep::declare;
-    std::vector<ParameterDecl> p;
-    p.push_back(string("title").by_default("").doc("problem title (ITITLE, card 27)"));
     p.push_back(object("vehicle").doc("two-axle vehicle (cards 8-20)"));
     p.push_back(string("vehicle.name").by_default("").doc("vehicle classification (ICLASS, card 28)"));
     p.push_back(number("vehicle.wheelbase_in", "in").above(0).doc("distance the rear axle trails the front (|X1(2)|, card 8); > 0"));
@@ -36,6 +36,11 @@ std::vector<ParameterDecl> build_parameters() {
             p.push_back(number(s + ".tire_damping_lb_s_per_in", "lb*s/in").at_least(0).doc("tire damping CT" + f + "(" + j + ") (cards 17-18)"));
         }
     }
+}
+
+// The pavement or soil under each wheel: cards 21-26.
+void pavement_parameters(std::vector<ParameterDecl>& p) {
+    using namespace sweep::declare;
     p.push_back(object("pavement").doc("pavement or soil under each wheel (cards 21-26)"));
     for (const std::string axle : {"front", "rear"}) {
         const std::string j = axle == "front" ? "1" : "2";
@@ -49,6 +54,11 @@ std::vector<ParameterDecl> build_parameters() {
             p.push_back(number(s + ".vibrating_weight_lb", "lb").above(0).doc("weight of soil vibrating with the wheel PVWT" + f + "(" + j + "); > 0"));
         }
     }
+}
+
+// The grade crossing profile: FUNCTION XBUMP, cards 2-3.
+void crossing_parameters(std::vector<ParameterDecl>& p) {
+    using namespace sweep::declare;
     p.push_back(object("crossing").doc("grade crossing profile (FUNCTION XBUMP, cards 2-3); absent: none"));
     struct Len { const char* key; const char* name; const char* doc; };
     const Len lengths[] = {
@@ -85,6 +95,11 @@ std::vector<ParameterDecl> build_parameters() {
         p.push_back(approach);
         p.push_back(exit);
     }
+}
+
+// The bumps (FUNCTION FBUMP) and the profile points (PRFAVG).
+void profile_parameters(std::vector<ParameterDecl>& p) {
+    using namespace sweep::declare;
     p.push_back(object("bumps").doc("full-sine bumps on both wheel paths (FUNCTION FBUMP, card 29); absent: none"));
     p.push_back(number("bumps.start_in", "in").above(0).doc("start of the first bump (STRBMP); > 0"));
     p.push_back(number("bumps.height_in", "in").doc("amplitude of the sine (BMPHT)"));
@@ -107,6 +122,11 @@ std::vector<ParameterDecl> build_parameters() {
     p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
     p.push_back(number("profile.measured.scale", "1").by_default(1.0).doc("multiplies the measured heights (XFAKE(8))"));
     p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from"));
+}
+
+// Speed, time limit, output rate and the Newmark iteration controls.
+void run_parameters(std::vector<ParameterDecl>& p) {
+    using namespace sweep::declare;
     // Listing comment before the first READ: "THE SPEED SHOULD BE LIMITED BETWEEN 6.0 AND 6E.0 M.P.H." (6E.0: OCR of 65.0).
     p.push_back(number("speed_mph", "mph").above(0)
                     .usually(6, 65, "the DYMOL listing limits SPEED to 6-65 mph; a speed in km/h is 1.6 times the mph value")
@@ -121,54 +141,71 @@ std::vector<ParameterDecl> build_parameters() {
                     .doc("passes per step before a step is cut off (the listing: 31)"));
     p.push_back(integer("solver.max_unconverged_steps").by_default(1).at_least(0)
                     .doc("steps allowed to hit the pass cap unconverged; one more fails the run (not_converged)"));
+}
+
+std::vector<ParameterDecl> build_parameters() {
+    using namespace sweep::declare;
+    std::vector<ParameterDecl> p;
+    p.push_back(string("title").by_default("").doc("problem title (ITITLE, card 27)"));
+    vehicle_parameters(p);
+    pavement_parameters(p);
+    crossing_parameters(p);
+    profile_parameters(p);
+    run_parameters(p);
     return p;
 }
 
-std::vector<OutputDecl> build_outputs() {
-    std::vector<OutputDecl> o;
+Outputs build_outputs() {
+    OutputBuilder b;
+    Outputs o;
     for (std::size_t w = 0; w < wheel_count; ++w) {
         const std::string l = wheel_labels[w];
         std::string up = l;
         for (auto& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        o.push_back({"peak_load_" + l + "_lb", "lb", "largest total load on wheel " + up + " (output steps)", false, ""});
-        o.push_back({"min_load_" + l + "_lb", "lb", "smallest total load on wheel " + up + " (output steps; 0 = lift-off)", false, ""});
-        o.push_back({"peak_time_" + l + "_s", "s", "time of the peak load on wheel " + up, false, ""});
-        o.push_back({"load_coefficient_" + l, "1", "dynamic load coefficient of wheel " + up + ": peak / static load", false, ""});
-        o.push_back({"liftoff_steps_" + l, "1", "steps on which wheel " + up + " left the pavement (total load clipped to 0)", false, ""});
+        o.peak_load[w] = b.add({"peak_load_" + l + "_lb", "lb", "largest total load on wheel " + up + " (output steps)"});
+        o.min_load[w] = b.add({"min_load_" + l + "_lb", "lb", "smallest total load on wheel " + up + " (output steps; 0 = lift-off)"});
+        o.peak_time[w] = b.add({"peak_time_" + l + "_s", "s", "time of the peak load on wheel " + up});
+        o.load_coefficient[w] = b.add({"load_coefficient_" + l, "1", "dynamic load coefficient of wheel " + up + ": peak / static load"});
+        o.liftoff_steps[w] = b.add({"liftoff_steps_" + l, "1", "steps on which wheel " + up + " left the pavement (total load clipped to 0)"});
     }
-    o.push_back({"maysmeter_in", "in", "final Maysmeter reading XMAYSA", false, ""});
-    o.push_back({"steps", "1", "time steps computed", false, ""});
-    o.push_back({"output_steps", "1", "output steps (every output_every_steps)", false, ""});
-    o.push_back({"max_passes", "1", "most Newmark passes in a step", false, ""});
-    o.push_back({"mean_passes", "1", "mean Newmark passes per step", false, ""});
-    o.push_back({"convergence_failures", "1", "steps that hit the pass cap without meeting CLOTOL", false, ""});
-    o.push_back({"time_step_s", "s", "time step H = spacing / speed", false, ""});
+    o.maysmeter = b.add({"maysmeter_in", "in", "final Maysmeter reading XMAYSA"});
+    o.steps = b.add({"steps", "1", "time steps computed"});
+    o.output_steps = b.add({"output_steps", "1", "output steps (every output_every_steps)"});
+    o.max_passes = b.add({"max_passes", "1", "most Newmark passes in a step"});
+    o.mean_passes = b.add({"mean_passes", "1", "mean Newmark passes per step"});
+    o.convergence_failures = b.add({"convergence_failures", "1", "steps that hit the pass cap without meeting CLOTOL"});
+    o.time_step = b.add({"time_step_s", "s", "time step H = spacing / speed"});
+    o.decls = b.take();
     return o;
 }
 
-std::vector<SeriesDecl> build_series() {
-    std::vector<SeriesDecl> s;
-    s.push_back({"time_s", "s", "time of each output step"});
-    s.push_back({"distance_in", "in", "distance travelled by the front axle"});
-    for (std::size_t w = 0; w < wheel_count; ++w) s.push_back({std::string("excitation_") + wheel_labels[w] + "_in", "in", "averaged wheel-path excitation under the wheel"});
-    for (std::size_t w = 0; w < wheel_count; ++w) s.push_back({std::string("load_") + wheel_labels[w] + "_lb", "lb", "total wheel load"});
-    s.push_back({"maysmeter_in", "in", "accumulated Maysmeter reading"});
+SeriesOutputs build_series() {
+    SeriesBuilder b;
+    SeriesOutputs s;
+    s.time = b.add({"time_s", "s", "time of each output step"});
+    s.distance = b.add({"distance_in", "in", "distance travelled by the front axle"});
+    for (std::size_t w = 0; w < wheel_count; ++w)
+        s.excitation[w] = b.add({std::string("excitation_") + wheel_labels[w] + "_in", "in", "averaged wheel-path excitation under the wheel"});
+    for (std::size_t w = 0; w < wheel_count; ++w)
+        s.load[w] = b.add({std::string("load_") + wheel_labels[w] + "_lb", "lb", "total wheel load"});
+    s.maysmeter = b.add({"maysmeter_in", "in", "accumulated Maysmeter reading"});
+    s.decls = b.take();
     return s;
 }
 
 }  // namespace
 
-const std::vector<ParameterDecl>& parameter_declarations() {
+const std::vector<ParameterDecl>& declared_parameters() {
     static const std::vector<ParameterDecl> decls = build_parameters();
     return decls;
 }
-const std::vector<OutputDecl>& output_declarations() {
-    static const std::vector<OutputDecl> decls = build_outputs();
-    return decls;
+const Outputs& declared_outputs() {
+    static const Outputs outputs = build_outputs();
+    return outputs;
 }
-const std::vector<SeriesDecl>& series_declarations() {
-    static const std::vector<SeriesDecl> decls = build_series();
-    return decls;
+const SeriesOutputs& declared_series() {
+    static const SeriesOutputs series = build_series();
+    return series;
 }
 
 }  // namespace sweep::models::dymol

@@ -20,9 +20,9 @@ public:
         return "DYMOL (Ahmad & Lytton, TTI Research Report 164-2): dynamic wheel loads of a two-axle vehicle "
                "crossing a grade crossing or bumps, 11 DOF with a flexible pavement";
     }
-    const std::vector<ParameterDecl>& parameters() const override { return parameter_declarations(); }
-    const std::vector<OutputDecl>& outputs() const override { return output_declarations(); }
-    const std::vector<SeriesDecl>& series() const override { return series_declarations(); }
+    const std::vector<ParameterDecl>& parameters() const override { return declared_parameters(); }
+    const std::vector<OutputDecl>& outputs() const override { return declared_outputs().decls; }
+    const std::vector<SeriesDecl>& series() const override { return declared_series().decls; }
     const std::vector<OutcomeDecl>& outcomes() const override {
         static const std::vector<OutcomeDecl> decls = {
             {"not_converged", "failed",
@@ -60,28 +60,30 @@ public:
             result.fail(sim.outcome, sim.message);
             return result;
         }
+        const Outputs& o = declared_outputs();
         for (std::size_t w = 0; w < wheel_count; ++w) {
             const WheelStats& s = sim.wheels[w];
-            result.set(out::peak_load(w), s.peak_lb);
-            result.set(out::min_load(w), s.min_lb);
-            result.set(out::peak_time(w), s.peak_time_s);
-            result.set(out::load_coefficient(w), s.peak_lb / params.static_load_lb(static_cast<Wheel>(w)));
-            result.set(out::liftoff_steps(w), static_cast<double>(s.liftoff_steps));
+            result.set(o.peak_load[w], s.peak_lb);
+            result.set(o.min_load[w], s.min_lb);
+            result.set(o.peak_time[w], s.peak_time_s);
+            result.set(o.load_coefficient[w], s.peak_lb / params.static_load_lb(static_cast<Wheel>(w)));
+            result.set(o.liftoff_steps[w], static_cast<double>(s.liftoff_steps));
         }
-        result.set(out::maysmeter, sim.maysmeter_in);
-        result.set(out::steps, static_cast<double>(sim.steps));
-        result.set(out::output_steps, static_cast<double>(sim.output_steps));
-        result.set(out::max_passes, static_cast<double>(sim.max_passes));
-        result.set(out::mean_passes, sim.mean_passes);
-        result.set(out::convergence_failures, static_cast<double>(sim.unconverged_steps));
-        result.set(out::time_step, sim.time_step_s);
+        result.set(o.maysmeter, sim.maysmeter_in);
+        result.set(o.steps, static_cast<double>(sim.steps));
+        result.set(o.output_steps, static_cast<double>(sim.output_steps));
+        result.set(o.max_passes, static_cast<double>(sim.max_passes));
+        result.set(o.mean_passes, sim.mean_passes);
+        result.set(o.convergence_failures, static_cast<double>(sim.unconverged_steps));
+        result.set(o.time_step, sim.time_step_s);
         if (context.want_series) {
             const Series& s = sim.series;
-            result.series.push_back({ser::time, s.time_s});
-            result.series.push_back({ser::distance, s.distance_in});
-            for (std::size_t w = 0; w < wheel_count; ++w) result.series.push_back({ser::excitation(w), s.excitation_in[w]});
-            for (std::size_t w = 0; w < wheel_count; ++w) result.series.push_back({ser::load(w), s.load_lb[w]});
-            result.series.push_back({ser::maysmeter, s.maysmeter_in});
+            const SeriesOutputs& i = declared_series();
+            result.series.push_back({i.time, s.time_s});
+            result.series.push_back({i.distance, s.distance_in});
+            for (std::size_t w = 0; w < wheel_count; ++w) result.series.push_back({i.excitation[w], s.excitation_in[w]});
+            for (std::size_t w = 0; w < wheel_count; ++w) result.series.push_back({i.load[w], s.load_lb[w]});
+            result.series.push_back({i.maysmeter, s.maysmeter_in});
         }
         return result;
     }

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "models/common/fortran_cards.hpp"
+#include "models/obstacle/declarations.hpp"
 #include "models/obstacle/importer.hpp"
-#include "models/obstacle/plugin.hpp"
 #include "sweep/error.hpp"
 #include "sweep/parameter_builder.hpp"
 
@@ -105,8 +105,7 @@ std::string index_text(std::size_t i) {
 // imported file is held to the bounds a study is, at the line the value was read from.
 void check_range(const CardReader& r, const Values<double>& values, std::size_t i, const std::string& name,
                  std::string_view pattern, const std::string& path) {
-    static const auto model = sweep::models::make_obstacle_model();
-    if (auto why = declare::out_of_range(declare::declaration(model->parameters(), pattern), values[i], name, path))
+    if (auto why = declare::out_of_range(declare::declaration(declared_parameters(), pattern), values[i], name, path))
         r.fail_at(values.lines[i], *why);
 }
 

@@ -98,7 +98,7 @@ double read_f10(const std::string& card, std::size_t k, const CardReader& reader
 // on the card just read: "W(3) = -85.5 out of range for "consist[2].weight_kips" (expected ...)".
 void check_range(const CardReader& reader, const std::string& name, double value, const std::string& pattern,
                  const std::string& path) {
-    if (auto why = declare::out_of_range(declare::declaration(train_parameters(), pattern), value, name, path))
+    if (auto why = declare::out_of_range(declare::declaration(declared_parameters(), pattern), value, name, path))
         reader.fail(*why);
 }
 

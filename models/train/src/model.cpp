@@ -24,7 +24,8 @@ std::string format(double v) {
 
 void put_series(RunResult& result, const Simulation& sim, const Problem& problem) {
     const int nc = static_cast<int>(problem.cars.size());
-    const auto add = [&](Series which, auto&& value_of) {
+    const SeriesOutputs& ser = declared_series();
+    const auto add = [&](std::uint32_t which, auto&& value_of) {
         SeriesValue s{which, {}};
         s.values.reserve(sim.prints.size() * static_cast<std::size_t>(nc));
         for (const auto& rec : sim.prints) {
@@ -32,85 +33,86 @@ void put_series(RunResult& result, const Simulation& sim, const Problem& problem
         }
         result.series.push_back(std::move(s));
     };
-    SeriesValue times{print_time, {}};
-    SeriesValue ihlf{print_ihlf, {}};
+    SeriesValue times{ser.print_time, {}};
+    SeriesValue ihlf{ser.print_ihlf, {}};
     for (const auto& rec : sim.prints) {
         times.values.push_back(rec.t_s);
         ihlf.values.push_back(rec.ihlf);
     }
     result.series.push_back(std::move(times));
     result.series.push_back(std::move(ihlf));
-    const auto state = [&](Series which, const char* name) {
+    const auto state = [&](std::uint32_t which, const char* name) {
         add(which, [&](const PrintRecord& rec, int i) { return printed_value(rec, problem.dof, nc, name, i); });
     };
-    state(car_x, "X");
-    state(car_velocity, "DX");
-    state(car_y, "Y");
-    state(car_vertical_velocity, "DY");
-    state(car_pitch, "TH");
-    state(car_pitch_rate, "DTH");
+    state(ser.car_x, "X");
+    state(ser.car_velocity, "DX");
+    state(ser.car_y, "Y");
+    state(ser.car_vertical_velocity, "DY");
+    state(ser.car_pitch, "TH");
+    state(ser.car_pitch_rate, "DTH");
     if (has_lading(problem.dof)) {
-        state(lading_x, "XL");
-        state(lading_velocity, "DXL");
+        state(ser.lading_x, "XL");
+        state(ser.lading_velocity, "DXL");
     }
     if (has_trucks(problem.dof)) {
-        state(front_truck_x, "XF");
-        state(front_truck_velocity, "DXF");
-        state(rear_truck_x, "XR");
-        state(rear_truck_velocity, "DXR");
+        state(ser.front_truck_x, "XF");
+        state(ser.front_truck_velocity, "DXF");
+        state(ser.rear_truck_x, "XR");
+        state(ser.rear_truck_velocity, "DXR");
     }
-    add(coupler_force, [](const PrintRecord& rec, int i) { return rec.forces.p[i + 1]; });
-    add(coupler_x1, [](const PrintRecord& rec, int i) { return rec.forces.x1[i]; });
-    add(coupler_x2, [](const PrintRecord& rec, int i) { return rec.forces.x2[i]; });
-    add(coupler_xc, [](const PrintRecord& rec, int i) { return rec.forces.xc[i]; });
-    add(vertical_coupler_force, [](const PrintRecord& rec, int i) { return rec.forces.v[i + 1]; });
-    add(lading_force, [](const PrintRecord& rec, int i) { return rec.forces.fl[i]; });
-    add(front_truck_horizontal_force, [](const PrintRecord& rec, int i) { return rec.forces.fh[i]; });
-    add(rear_truck_horizontal_force, [](const PrintRecord& rec, int i) { return rec.forces.rh[i]; });
-    add(front_truck_vertical_force, [](const PrintRecord& rec, int i) { return rec.forces.ft[i]; });
-    add(rear_truck_vertical_force, [](const PrintRecord& rec, int i) { return rec.forces.rt[i]; });
-    add(front_center_plate_displacement, [](const PrintRecord& rec, int i) { return rec.forces.fd[i]; });
-    add(rear_center_plate_displacement, [](const PrintRecord& rec, int i) { return rec.forces.rd[i]; });
-    add(coupler_offset, [](const PrintRecord& rec, int i) { return rec.forces.sp[i]; });
-    add(front_truck_separated, [](const PrintRecord& rec, int i) { return double(rec.forces.ift[i]); });
-    add(rear_truck_separated, [](const PrintRecord& rec, int i) { return double(rec.forces.irt[i]); });
-    add(coupler_disengaged_flag, [](const PrintRecord& rec, int i) { return double(rec.forces.icd[i]); });
+    add(ser.coupler_force, [](const PrintRecord& rec, int i) { return rec.forces.p[i + 1]; });
+    add(ser.coupler_x1, [](const PrintRecord& rec, int i) { return rec.forces.x1[i]; });
+    add(ser.coupler_x2, [](const PrintRecord& rec, int i) { return rec.forces.x2[i]; });
+    add(ser.coupler_xc, [](const PrintRecord& rec, int i) { return rec.forces.xc[i]; });
+    add(ser.vertical_coupler_force, [](const PrintRecord& rec, int i) { return rec.forces.v[i + 1]; });
+    add(ser.lading_force, [](const PrintRecord& rec, int i) { return rec.forces.fl[i]; });
+    add(ser.front_truck_horizontal_force, [](const PrintRecord& rec, int i) { return rec.forces.fh[i]; });
+    add(ser.rear_truck_horizontal_force, [](const PrintRecord& rec, int i) { return rec.forces.rh[i]; });
+    add(ser.front_truck_vertical_force, [](const PrintRecord& rec, int i) { return rec.forces.ft[i]; });
+    add(ser.rear_truck_vertical_force, [](const PrintRecord& rec, int i) { return rec.forces.rt[i]; });
+    add(ser.front_center_plate_displacement, [](const PrintRecord& rec, int i) { return rec.forces.fd[i]; });
+    add(ser.rear_center_plate_displacement, [](const PrintRecord& rec, int i) { return rec.forces.rd[i]; });
+    add(ser.coupler_offset, [](const PrintRecord& rec, int i) { return rec.forces.sp[i]; });
+    add(ser.front_truck_separated, [](const PrintRecord& rec, int i) { return double(rec.forces.ift[i]); });
+    add(ser.rear_truck_separated, [](const PrintRecord& rec, int i) { return double(rec.forces.irt[i]); });
+    add(ser.coupler_disengaged_flag, [](const PrintRecord& rec, int i) { return double(rec.forces.icd[i]); });
 }
 
 void put_scalars(RunResult& result, const Simulation& sim, const Problem& problem) {
+    const Outputs& o = declared_outputs();
     const auto impacted = static_cast<std::size_t>(problem.impacted_car - 2);
     const CouplerSummary& ic = sim.couplers[impacted];
-    result.set(impacted_buff_force, ic.buff.value);
-    result.set(impacted_buff_time, ic.buff.time_s);
-    result.set(impacted_draft_force, ic.draft.value);
-    result.set(impacted_draft_time, ic.draft.time_s);
+    result.set(o.impacted_buff_force, ic.buff.value);
+    result.set(o.impacted_buff_time, ic.buff.time_s);
+    result.set(o.impacted_draft_force, ic.draft.value);
+    result.set(o.impacted_draft_time, ic.draft.time_s);
     for (std::size_t k = 0; k < sim.couplers.size(); ++k) {
         const auto i = static_cast<std::int32_t>(k + 1);
         const CouplerSummary& c = sim.couplers[k];
-        result.set(coupler_buff_force, i, c.buff.value);
-        result.set(coupler_buff_time, i, c.buff.time_s);
-        result.set(coupler_draft_force, i, c.draft.value);
-        result.set(coupler_draft_time, i, c.draft.time_s);
-        result.set(coupler_disengaged, i, c.disengaged ? 1.0 : 0.0);
-        result.set(coupler_disengagement_time, i, c.disengagement_time_s);
+        result.set(o.coupler_buff_force, i, c.buff.value);
+        result.set(o.coupler_buff_time, i, c.buff.time_s);
+        result.set(o.coupler_draft_force, i, c.draft.value);
+        result.set(o.coupler_draft_time, i, c.draft.time_s);
+        result.set(o.coupler_disengaged, i, c.disengaged ? 1.0 : 0.0);
+        result.set(o.coupler_disengagement_time, i, c.disengagement_time_s);
     }
     for (std::size_t k = 0; k < sim.cars.size(); ++k) {
         const auto i = static_cast<std::int32_t>(k + 1);
         const CarSummary& c = sim.cars[k];
-        result.set(car_peak_front_truck, i, c.peak_front_truck_kips);
-        result.set(car_peak_rear_truck, i, c.peak_rear_truck_kips);
-        result.set(car_front_liftoff_time, i, c.front_liftoff_time_s);
-        result.set(car_rear_liftoff_time, i, c.rear_liftoff_time_s);
-        result.set(car_front_separation_time, i, c.front_separation_time_s);
-        result.set(car_rear_separation_time, i, c.rear_separation_time_s);
-        result.set(car_max_lading_displacement, i,
+        result.set(o.car_peak_front_truck, i, c.peak_front_truck_kips);
+        result.set(o.car_peak_rear_truck, i, c.peak_rear_truck_kips);
+        result.set(o.car_front_liftoff_time, i, c.front_liftoff_time_s);
+        result.set(o.car_rear_liftoff_time, i, c.rear_liftoff_time_s);
+        result.set(o.car_front_separation_time, i, c.front_separation_time_s);
+        result.set(o.car_rear_separation_time, i, c.rear_separation_time_s);
+        result.set(o.car_max_lading_displacement, i,
                    has_lading(problem.dof) ? c.max_lading_displacement_in : std::nan(""));
-        result.set(car_final_velocity, i, c.final_velocity_in_per_s);
+        result.set(o.car_final_velocity, i, c.final_velocity_in_per_s);
     }
-    result.set(derivative_calls, static_cast<double>(sim.rkgs.stats.derivative_calls));
-    result.set(step_halvings, static_cast<double>(sim.rkgs.stats.error_halvings));
-    result.set(max_ihlf, sim.rkgs.stats.max_ihlf);
-    result.set(accepted_steps, static_cast<double>(sim.rkgs.stats.accepted_steps));
+    result.set(o.derivative_calls, static_cast<double>(sim.rkgs.stats.derivative_calls));
+    result.set(o.step_halvings, static_cast<double>(sim.rkgs.stats.error_halvings));
+    result.set(o.max_ihlf, sim.rkgs.stats.max_ihlf);
+    result.set(o.accepted_steps, static_cast<double>(sim.rkgs.stats.accepted_steps));
 }
 
 // A coupler or truck force beyond 1000 times the whole consist's weight is no impact force but an
@@ -146,9 +148,9 @@ public:
         return "Yin (1980) longitudinal-vertical train action model, FRA/ORD-76/278: railcar impact with draft "
                "gear hysteresis, truck lift-off and coupler override";
     }
-    const std::vector<ParameterDecl>& parameters() const override { return train_parameters(); }
-    const std::vector<OutputDecl>& outputs() const override { return train_outputs(); }
-    const std::vector<SeriesDecl>& series() const override { return train_series(); }
+    const std::vector<ParameterDecl>& parameters() const override { return declared_parameters(); }
+    const std::vector<OutputDecl>& outputs() const override { return declared_outputs().decls; }
+    const std::vector<SeriesDecl>& series() const override { return declared_series().decls; }
     const std::vector<OutcomeDecl>& outcomes() const override {
         static const std::vector<OutcomeDecl> decls = {
             {"step_underflow", "failed", "RKGS IHLF = 11: the step-doubling error stayed above PRMT(4) after 10 bisections",

@@ -19,7 +19,7 @@ inline std::filesystem::path data_dir() { return std::filesystem::path(SWEEP_TES
 // Scalar outputs of a run by name.
 inline std::map<std::string, double> scalars(const sweep::RunResult& r) {
     std::map<std::string, double> out;
-    const auto& decls = sweep::models::dymol::output_declarations();
+    const auto& decls = sweep::models::dymol::declared_outputs().decls;
     for (const auto& s : r.scalars) out[decls.at(s.output).name] = s.value;
     return out;
 }

@@ -1,6 +1,7 @@
 // What the DYMOL model declares to the engine: every input path, every output and series.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -9,34 +10,22 @@
 
 namespace sweep::models::dymol {
 
-const std::vector<ParameterDecl>& parameter_declarations();
-const std::vector<OutputDecl>& output_declarations();
-const std::vector<SeriesDecl>& series_declarations();
+const std::vector<ParameterDecl>& declared_parameters();
 
-// Output column indices (into output_declarations()).
-namespace out {
-inline constexpr std::uint32_t per_wheel = 5;  // peak, min, peak time, coefficient, lift-off steps
-inline constexpr std::uint32_t peak_load(std::size_t w) { return static_cast<std::uint32_t>(w) * per_wheel + 0; }
-inline constexpr std::uint32_t min_load(std::size_t w) { return static_cast<std::uint32_t>(w) * per_wheel + 1; }
-inline constexpr std::uint32_t peak_time(std::size_t w) { return static_cast<std::uint32_t>(w) * per_wheel + 2; }
-inline constexpr std::uint32_t load_coefficient(std::size_t w) { return static_cast<std::uint32_t>(w) * per_wheel + 3; }
-inline constexpr std::uint32_t liftoff_steps(std::size_t w) { return static_cast<std::uint32_t>(w) * per_wheel + 4; }
-inline constexpr std::uint32_t maysmeter = 4 * per_wheel;
-inline constexpr std::uint32_t steps = maysmeter + 1;
-inline constexpr std::uint32_t output_steps = maysmeter + 2;
-inline constexpr std::uint32_t max_passes = maysmeter + 3;
-inline constexpr std::uint32_t mean_passes = maysmeter + 4;
-inline constexpr std::uint32_t convergence_failures = maysmeter + 5;
-inline constexpr std::uint32_t time_step = maysmeter + 6;
-}  // namespace out
+// The indices RunResult::set and SeriesValue take, handed back by the builders that declare them.
+struct Outputs {
+    std::vector<OutputDecl> decls;
+    std::array<std::uint32_t, wheel_count> peak_load, min_load, peak_time, load_coefficient, liftoff_steps;
+    std::uint32_t maysmeter, steps, output_steps, max_passes, mean_passes, convergence_failures, time_step;
+};
+const Outputs& declared_outputs();
 
-// Series indices (into series_declarations()).
-namespace ser {
-inline constexpr std::uint32_t time = 0;
-inline constexpr std::uint32_t distance = 1;
-inline constexpr std::uint32_t excitation(std::size_t w) { return 2 + static_cast<std::uint32_t>(w); }
-inline constexpr std::uint32_t load(std::size_t w) { return 6 + static_cast<std::uint32_t>(w); }
-inline constexpr std::uint32_t maysmeter = 10;
-}  // namespace ser
+struct SeriesOutputs {
+    std::vector<SeriesDecl> decls;
+    std::uint32_t time, distance;
+    std::array<std::uint32_t, wheel_count> excitation, load;
+    std::uint32_t maysmeter;
+};
+const SeriesOutputs& declared_series();
 
 }  // namespace sweep::models::dymol

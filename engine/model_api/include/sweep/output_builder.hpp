@@ -1,0 +1,42 @@
+// Declaring outputs and series by name: each add() hands back the index RunResult::set and
+// SeriesValue take, so a model keeps the index next to the declaration instead of counting
+// positions in a parallel enum.
+//
+//   struct Outputs { std::vector<OutputDecl> decls; std::uint32_t peak; };
+//   Outputs make_outputs() {
+//       OutputBuilder b;
+//       Outputs o;
+//       o.peak = b.add({"peak_m", "m", "largest |x|"});
+//       o.decls = b.take();
+//       return o;
+//   }
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "sweep/model.hpp"
+
+namespace sweep {
+
+template <class Decl>
+class DeclarationBuilder {
+public:
+    // Appends `decl`; returns its index in the finished list.
+    std::uint32_t add(Decl decl) {
+        decls_.push_back(std::move(decl));
+        return static_cast<std::uint32_t>(decls_.size() - 1);
+    }
+    std::size_t size() const noexcept { return decls_.size(); }
+    // The list, in the order of the add() calls (the builder is left empty).
+    std::vector<Decl> take() { return std::exchange(decls_, {}); }
+
+private:
+    std::vector<Decl> decls_;
+};
+
+using OutputBuilder = DeclarationBuilder<OutputDecl>;
+using SeriesBuilder = DeclarationBuilder<SeriesDecl>;
+
+}  // namespace sweep
