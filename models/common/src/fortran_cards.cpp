@@ -26,16 +26,20 @@ std::optional<std::string> significant(std::string_view field, Blanks blanks) {
 
 }  // namespace
 
-CardDeck::CardDeck(std::string_view text, std::string file) : file_(std::move(file)) {
+std::vector<std::string> records(std::string_view text) {
+    std::vector<std::string> out;
     for (std::size_t start = 0; start < text.size();) {
         std::size_t end = text.find('\n', start);
         if (end == std::string_view::npos) end = text.size();
-        std::string card(text.substr(start, end - start));
-        if (!card.empty() && card.back() == '\r') card.pop_back();
-        cards_.push_back(std::move(card));
+        std::string record(text.substr(start, end - start));
+        if (!record.empty() && record.back() == '\r') record.pop_back();
+        out.push_back(std::move(record));
         start = end + 1;
     }
+    return out;
 }
+
+CardDeck::CardDeck(std::string_view text, std::string file) : file_(std::move(file)), cards_(records(text)) {}
 
 bool CardDeck::only_blanks_left() const noexcept {
     for (std::size_t i = next_; i < cards_.size(); ++i) {

@@ -195,17 +195,8 @@ SeriesOutputs build_series() {
 
 }  // namespace
 
-const std::vector<ParameterDecl>& declared_parameters() {
-    static const std::vector<ParameterDecl> decls = build_parameters();
-    return decls;
-}
-const Outputs& declared_outputs() {
-    static const Outputs outputs = build_outputs();
-    return outputs;
-}
-const SeriesOutputs& declared_series() {
-    static const SeriesOutputs series = build_series();
-    return series;
-}
+const std::vector<ParameterDecl>& declared_parameters() { return built_once<build_parameters>(); }
+const Outputs& declared_outputs() { return built_once<build_outputs>(); }
+const SeriesOutputs& declared_series() { return built_once<build_series>(); }
 
 }  // namespace sweep::models::dymol

@@ -40,31 +40,28 @@ public:
         return std::string(trailing_blanks_removed(fortran::field(l, 1, 15)));
     }
     Values<int> integers(std::size_t n, const char* what) {
-        Values<int> out;
-        while (out.values.size() < n) {
-            const std::string& l = next(what);
-            for (int f = 0; f < 10 && out.values.size() < n; ++f) {
-                out.values.push_back(integer_field(l, 1 + 2 * f, 2, what));
-                out.lines.push_back(deck_.line());
-            }
-        }
-        return out;
+        return read<int>(n, 2, what, [&](const std::string& l, int first) { return integer_field(l, first, 2, what); });
     }
     Values<double> reals(std::size_t n, const char* what) {
-        Values<double> out;
-        while (out.values.size() < n) {
-            const std::string& l = next(what);
-            for (int f = 0; f < 10 && out.values.size() < n; ++f) {
-                out.values.push_back(real_field(l, 1 + 7 * f, 7, what));
-                out.lines.push_back(deck_.line());
-            }
-        }
-        return out;
+        return read<double>(n, 7, what, [&](const std::string& l, int first) { return real_field(l, first, 7, what); });
     }
     [[noreturn]] void fail(const std::string& message) const { deck_.fail(message); }
     [[noreturn]] void fail_at(std::size_t line, const std::string& message) const { deck_.fail_at(line, message); }
 
 private:
+    // n values of 10 fields of `width` per record, continued on the next record.
+    template <class T, class Field>
+    Values<T> read(std::size_t n, int width, const char* what, Field field_value) {
+        Values<T> out;
+        while (out.values.size() < n) {
+            const std::string& l = next(what);
+            for (int f = 0; f < 10 && out.values.size() < n; ++f) {
+                out.values.push_back(field_value(l, 1 + width * f));
+                out.lines.push_back(deck_.line());
+            }
+        }
+        return out;
+    }
     static std::string_view trailing_blanks_removed(std::string_view s) {
         while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
         return s;

@@ -132,13 +132,7 @@ SeriesOutputs build_series() {
 
 }  // namespace
 
-const Outputs& declared_outputs() {
-    static const Outputs outputs = build_outputs();
-    return outputs;
-}
-const SeriesOutputs& declared_series() {
-    static const SeriesOutputs series = build_series();
-    return series;
-}
+const Outputs& declared_outputs() { return built_once<build_outputs>(); }
+const SeriesOutputs& declared_series() { return built_once<build_series>(); }
 
 }  // namespace sweep::models::train

@@ -4,19 +4,19 @@ set(dymol_test_data "${PROJECT_SOURCE_DIR}/tests/data")
 # Profiles, profile files, input errors, the deck importer, failed runs.
 sweep_add_test(dymol_unit_tests LABEL unit
   SOURCES profile_test.cpp profile_file_test.cpp input_test.cpp card_deck_test.cpp failure_test.cpp
-  LINK sweep_model_dymol HDF5::HDF5
+  LINK sweep_model_dymol sweep_test_support HDF5::HDF5
   DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}")
 
 # The reference cases and the analytic checks (flat, step, eigenvalue).
 sweep_add_test(dymol_validation_tests LABEL validation
   SOURCES reference_cases_test.cpp sanity_test.cpp
-  LINK sweep_model_dymol Eigen3::Eigen
+  LINK sweep_model_dymol sweep_test_support Eigen3::Eigen
   DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}")
 
 # Every run of every example study configs/dymol-*.json.
 sweep_add_test(dymol_configs_test LABEL models
   SOURCES configs_test.cpp
-  LINK sweep_model_dymol
+  LINK sweep_model_dymol sweep_test_support
   DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}" SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Every public header compiles on its own (HighFive's rule): one translation unit per header.

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/dymol/declarations.hpp"
+#include "run_outputs.hpp"
 #include "sweep/model.hpp"
 
 namespace dymol_test {
@@ -18,10 +19,7 @@ inline std::filesystem::path data_dir() { return std::filesystem::path(SWEEP_TES
 
 // Scalar outputs of a run by name.
 inline std::map<std::string, double> scalars(const sweep::RunResult& r) {
-    std::map<std::string, double> out;
-    const auto& decls = sweep::models::dymol::declared_outputs().decls;
-    for (const auto& s : r.scalars) out[decls.at(s.output).name] = s.value;
-    return out;
+    return sweep::testing::scalars(sweep::models::dymol::declared_outputs().decls, r);
 }
 
 // The reference truck of the reading notes on a flat road (no profile), as a model input.

@@ -4,7 +4,7 @@ get_filename_component(obstacle_configs ${CMAKE_CURRENT_SOURCE_DIR}/../../../con
 
 function(obstacle_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE sweep_model_obstacle GTest::gtest_main sweep_warnings)
+  target_link_libraries(${name} PRIVATE sweep_model_obstacle sweep_test_support GTest::gtest_main sweep_warnings)
   target_compile_definitions(${name} PRIVATE SWEEP_TEST_DATA_DIR="${obstacle_test_data}"
                                              SWEEP_CONFIG_DIR="${obstacle_configs}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${label}")

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run_outputs.hpp"
+
 #include "models/obstacle/plugin.hpp"
 #include "test_support.hpp"
 
@@ -13,10 +15,7 @@ namespace {
 const auto model = sweep::models::make_obstacle_model();
 
 double output(const sweep::RunResult& r, const std::string& name) {
-    const auto& outs = model->outputs();
-    for (const auto& s : r.scalars)
-        if (outs[s.output].name == name) return s.value;
-    throw std::runtime_error("no output " + name);
+    return sweep::testing::required_scalar(*model, r, name);
 }
 
 sweep::RunResult run(const std::string& vehicle, double h, double a, double w, nlohmann::json extra = {},

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run_outputs.hpp"
+
 #include "models/obstacle/crossing.hpp"
 #include "models/obstacle/plugin.hpp"
 #include "models/obstacle/progress.hpp"
@@ -22,10 +24,7 @@ const std::vector<double> angles = {112, 142, 154, 164, 196, 206, 218, 248};
 const std::vector<double> widths = {5.88, 29.88, 141.6};
 
 double output(const sweep::RunResult& r, const std::string& name) {
-    const auto& outs = model->outputs();
-    for (const auto& s : r.scalars)
-        if (outs[s.output].name == name) return s.value;
-    throw std::runtime_error("no output " + name);
+    return sweep::testing::required_scalar(*model, r, name);
 }
 
 nlohmann::json input(const nlohmann::json& vehicle, double h, double a, double w, const char* tolerance) {

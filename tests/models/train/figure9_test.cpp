@@ -3,6 +3,8 @@
 // compared with the table OUTP prints at the same time.
 #include <gtest/gtest.h>
 
+#include "run_outputs.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -198,10 +200,7 @@ TEST(TrainFigure9, ModelRunOfTheImportedStudyMatchesTheDirectRun) {
     const sweep::RunResult result = model->run(study.at("base"), sweep::RunContext{});
     ASSERT_TRUE(result.ok()) << result.message;
     const Figure8Run& run = figure8_run();
-    double peak = 0;
-    for (const auto& s : result.scalars) {
-        if (model->outputs()[s.output].name == "impacted_coupler_peak_buff_force_kips") peak = s.value;
-    }
+    const double peak = sweep::testing::required_scalar(*model, result, "impacted_coupler_peak_buff_force_kips");
     EXPECT_EQ(peak, run.sim.couplers[4].buff.value);
     EXPECT_LT(peak, -1059.8);  // at least the printed value at T = 0.040 (the last, largest)
 }

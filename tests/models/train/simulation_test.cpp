@@ -2,6 +2,8 @@
 // step (XCO and SPO advance only at prints), every option, failures and the outputs' shape.
 #include <gtest/gtest.h>
 
+#include "run_outputs.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -40,12 +42,7 @@ Simulation run(const json& input, bool prints = true) {
     return simulate(parse_problem(input), options);
 }
 
-double scalar(const sweep::Model& model, const sweep::RunResult& r, const std::string& name, int index = -1) {
-    for (const auto& s : r.scalars) {
-        if (model.outputs()[s.output].name == name && s.index == index) return s.value;
-    }
-    return std::nan("");
-}
+using sweep::testing::scalar;
 
 TEST(TrainSimulation, StandingConsistStaysInStaticEquilibrium) {
     const Simulation sim = run(figure8(0.0, 0.1));

@@ -2,6 +2,8 @@
 // validated against the model's declarations, expanded, checked and run point by point.
 #include <gtest/gtest.h>
 
+#include "run_outputs.hpp"
+
 #include <map>
 
 #include "models/train/deck.hpp"
@@ -13,12 +15,7 @@ namespace {
 
 const std::string configs = SWEEP_SOURCE_DIR "/configs";
 
-double scalar(const sweep::Model& model, const sweep::RunResult& r, const std::string& name, int index = -1) {
-    for (const auto& s : r.scalars) {
-        if (model.outputs()[s.output].name == name && s.index == index) return s.value;
-    }
-    return std::nan("");
-}
+using sweep::testing::scalar;
 
 TEST(TrainStudies, ImpactSpeedConsistStudyRunsEveryPoint) {
     const auto model = sweep::models::make_train_model();

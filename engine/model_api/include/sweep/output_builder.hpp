@@ -39,4 +39,12 @@ private:
 using OutputBuilder = DeclarationBuilder<OutputDecl>;
 using SeriesBuilder = DeclarationBuilder<SeriesDecl>;
 
+// What `build` returns, built on the first call (a thread-safe static) and kept: the accessor of a
+// model's declarations, `const Outputs& declared_outputs() { return built_once<build_outputs>(); }`.
+template <auto build>
+const auto& built_once() {
+    static const auto value = build();
+    return value;
+}
+
 }  // namespace sweep

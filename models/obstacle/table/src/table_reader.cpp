@@ -10,6 +10,7 @@
 
 #include "sweep/error.hpp"
 #include "sweep/units.hpp"
+#include "models/common/fortran_cards.hpp"
 #include "models/common/number_text.hpp"
 
 namespace sweep::obstacle_table {
@@ -70,13 +71,6 @@ bool contains_word(const std::vector<std::string>& words, std::string_view w) {
     return std::find(words.begin(), words.end(), w) != words.end();
 }
 
-std::string trimmed(std::string_view line) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos) return {};
-    const auto last = line.find_last_not_of(" \t");
-    return std::string(line.substr(first, last - first + 1));
-}
-
 struct Entry {
     double height_in = 0.0;
     double angle_rad = 0.0;
@@ -107,19 +101,6 @@ SortedAxis sort_axis(const std::vector<double>& values, const std::vector<int>& 
         axis.new_index[order[k]] = k;
     }
     return axis;
-}
-
-std::vector<std::string> split_lines(std::string_view text) {
-    std::vector<std::string> lines;
-    for (std::size_t start = 0; start <= text.size();) {
-        std::size_t end = text.find('\n', start);
-        if (end == std::string_view::npos) end = text.size();
-        std::string line(text.substr(start, end - start));
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        lines.push_back(std::move(line));
-        start = end + 1;
-    }
-    return lines;
 }
 
 std::string where(std::size_t index) { return "line " + std::to_string(index + 1); }
@@ -201,7 +182,7 @@ std::vector<Entry> read_entries(const std::vector<std::string>& lines, std::size
     std::string pending_message;
     int pending_line = 0;
     for (std::size_t i = header + 1; i < lines.size(); ++i) {
-        const std::string line = trimmed(lines[i]);
+        const std::string line(models::fortran::trimmed(lines[i]));
         if (line.empty()) continue;
         if (line[0] == '+') {  // overprint: carriage control '+' continues the previous line
             if (!entries.empty() && entries.back().node.has_value) mark_overprint(entries.back().node, line);
@@ -316,7 +297,7 @@ void check_on_grid(const std::vector<Entry>& entries, const GridValues& g, const
 }  // namespace
 
 LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
-    const std::vector<std::string> lines = split_lines(text);
+    const std::vector<std::string> lines = models::fortran::records(text);
     const GridCounts c = read_counts(lines, file);
     std::vector<Entry> entries = read_entries(lines, c.header, file);
     const std::size_t expected = c.nh * c.na * c.nw;

@@ -23,20 +23,6 @@ constexpr const char* terrain_data_note =
     "rolling resistance (RTOW) and friction (FMU) per assembly are not in a terrain file: OBS78B reads them from "
     "its control input, set terrain.rolling_resistance and terrain.friction";
 
-std::vector<std::string> split_lines(std::string_view text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start < text.size()) {
-        std::size_t end = text.find('\n', start);
-        if (end == std::string_view::npos) end = text.size();
-        std::string line(text.substr(start, end - start));
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        lines.push_back(std::move(line));
-        start = end + 1;
-    }
-    return lines;
-}
-
 std::string columns(int first, int width) {
     return "columns " + std::to_string(first) + "-" + std::to_string(first + width - 1);
 }
@@ -83,7 +69,7 @@ std::vector<double> distinct(const std::vector<TerrainObstacle>& obstacles, doub
 }  // namespace
 
 TerrainFile parse_terrain_file(std::string_view text, const std::string& file) {
-    const std::vector<std::string> lines = split_lines(text);
+    const std::vector<std::string> lines = models::fortran::records(text);
     const LineReader in{lines, file};
     TerrainFile terrain;
 

@@ -16,6 +16,10 @@
 
 namespace sweep::models::fortran {
 
+// The records of `text`, split at "\n", the "\r" of a CRLF file removed (no empty record after a
+// final newline).
+std::vector<std::string> records(std::string_view text);
+
 // The records of one file. fail() and fail_at() throw FileInputError(file, "line N", message).
 class CardDeck {
 public:
