@@ -1,4 +1,4 @@
-# Fuzzing (issue 8): libFuzzer targets for every reader of untrusted input, and the regression
+# Fuzzing: libFuzzer targets for every reader of untrusted input, and the regression
 # test that replays the inputs they once crashed on.
 #
 # The regression test is part of every build (label unit). The fuzz targets need clang and are

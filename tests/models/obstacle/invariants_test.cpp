@@ -1,4 +1,4 @@
-// The physics invariants of shared/specs/obstacle/README.md that do not depend on the uncertain
+// The physics invariants of the OBS78B crossing (models/obstacle/README.md) that do not depend on the uncertain
 // M151 inputs: W sin(theta) on a long flank, flat ground, mound/ditch symmetry, 6.85 in clearance.
 #include <cmath>
 #include <cstdio>

@@ -68,8 +68,8 @@ Agreement compare(const so::Options& options, const char* label) {
     for (const Row& r : appendix_d("m151_appendix_d.csv")) {
         if (!r.legible) continue;
         const so::CrossingResult c = so::cross(v, {}, {r.height, r.angle, r.width}, 0.0, options);
-        const bool ok_c = std::fabs(c.clrmin_in - r.clrmin) <= 0.5;              // +-0.5 in (issue 5)
-        const bool ok_f = std::fabs(c.foomax_lb - r.foomax) <= 0.05 * r.foomax;   // +-5 % (issue 5)
+        const bool ok_c = std::fabs(c.clrmin_in - r.clrmin) <= 0.5;              // +-0.5 in
+        const bool ok_f = std::fabs(c.foomax_lb - r.foomax) <= 0.05 * r.foomax;   // +-5 %
         ++a.rows;
         a.clrmin += ok_c;
         a.foomax += ok_f;

@@ -14,7 +14,7 @@ using models::general;
 
 namespace {
 
-// The listing's end-of-file test: IF(OBH.GE.99999.99) (OCR-garbled, ALGORITHM.md U19).
+// The listing's end-of-file test: IF(OBH.GE.99999.99) (OCR-garbled in the listing).
 constexpr double end_of_file_height = 99999.99;
 constexpr int lsig_single = 2;
 constexpr int lsig_sequence = 3;
