@@ -6,8 +6,8 @@ sweep_add_model(dymol
     src/profile_pipeline.cpp
     src/profile_file.cpp
     src/simulation.cpp
-    src/params_json.cpp
+    src/input.cpp
     src/declarations.cpp
-    src/card_deck.cpp
+    src/importer.cpp
     src/model.cpp
   LINK_PRIVATE HDF5::HDF5 sweep_models_common)

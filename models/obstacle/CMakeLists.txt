@@ -9,8 +9,8 @@ add_library(sweep_model_obstacle STATIC
   src/trailer.cpp
   src/initial_position.cpp
   src/crossing.cpp
-  src/params.cpp
-  src/importer_vehicle.cpp
+  src/input.cpp
+  src/importer.cpp
   src/declarations.cpp
   src/model.cpp)
 target_include_directories(sweep_model_obstacle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

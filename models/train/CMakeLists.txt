@@ -9,7 +9,7 @@ sweep_add_model(train
     src/observation.cpp
     src/simulation.cpp
     src/printed_value.cpp
-    src/deck.cpp
+    src/importer.cpp
     src/declarations.cpp
     src/model.cpp
   LINK_PRIVATE sweep_models_common)

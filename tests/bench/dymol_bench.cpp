@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "models/dymol/card_deck.hpp"
+#include "models/dymol/importer.hpp"
 #include "models/dymol/plugin.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include "models/obstacle/crossing.hpp"
 #include "models/obstacle/forces.hpp"
 #include "models/obstacle/moveb.hpp"
-#include "models/obstacle/params.hpp"
+#include "models/obstacle/input.hpp"
 
 namespace golden {
 namespace {

@@ -1,7 +1,7 @@
 #include <cmath>
 
 #include "models/dymol/declarations.hpp"
-#include "models/dymol/card_deck.hpp"
+#include "models/dymol/importer.hpp"
 #include "models/dymol/input.hpp"
 #include "models/dymol/plugin.hpp"
 #include "models/dymol/profile_pipeline.hpp"

@@ -7,7 +7,7 @@
 #include "models/obstacle/crossing.hpp"
 #include "models/obstacle/declarations.hpp"
 #include "models/obstacle/importer.hpp"
-#include "models/obstacle/params.hpp"
+#include "models/obstacle/input.hpp"
 #include "models/obstacle/plugin.hpp"
 #include "sweep/units.hpp"
 

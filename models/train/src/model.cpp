@@ -5,7 +5,7 @@
 #include <string>
 
 #include "models/train/declarations.hpp"
-#include "models/train/deck.hpp"
+#include "models/train/importer.hpp"
 #include "models/train/input.hpp"
 #include "models/train/plugin.hpp"
 #include "models/train/simulation.hpp"

@@ -3,7 +3,7 @@ set(dymol_test_data "${PROJECT_SOURCE_DIR}/tests/data")
 
 # Profiles, profile files, input errors, the deck importer, failed runs.
 sweep_add_test(dymol_unit_tests LABEL unit
-  SOURCES profile_test.cpp profile_file_test.cpp input_test.cpp card_deck_test.cpp failure_test.cpp
+  SOURCES profile_test.cpp profile_file_test.cpp input_test.cpp importer_test.cpp failure_test.cpp
   LINK sweep_model_dymol sweep_test_support HDF5::HDF5
   DEFINITIONS SWEEP_TEST_DATA_DIR="${dymol_test_data}")
 

@@ -2,7 +2,7 @@
 // reading notes (item 14: the 58 Hz soil mode makes the iteration diverge), the pass cap, the time budget.
 #include <gtest/gtest.h>
 
-#include "models/dymol/card_deck.hpp"
+#include "models/dymol/importer.hpp"
 #include "models/dymol/plugin.hpp"
 #include "test_support.hpp"
 

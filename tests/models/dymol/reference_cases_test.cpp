@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "models/dymol/card_deck.hpp"
+#include "models/dymol/importer.hpp"
 #include "models/dymol/plugin.hpp"
 #include "test_support.hpp"
 

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "models/obstacle/params.hpp"
+#include "models/obstacle/input.hpp"
 #include "models/obstacle/vehicle.hpp"
 
 namespace obstacle_test {

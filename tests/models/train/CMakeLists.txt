@@ -1,6 +1,6 @@
 # Tests of the train model (Yin 1980). Labels: unit (force routines, RKGS, input, deck reader),
 # validation (Figure 9 of the report), models (the example study under configs/).
-foreach(name forces rkgs input deck simulation)
+foreach(name forces rkgs input importer simulation)
   sweep_add_test(train_${name}_test LABEL unit SOURCES ${name}_test.cpp LINK sweep_model_train sweep_test_support
                  DEFINITIONS SWEEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" SWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

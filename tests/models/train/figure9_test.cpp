@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "models/train/deck.hpp"
+#include "models/train/importer.hpp"
 #include "models/train/input.hpp"
 #include "models/train/plugin.hpp"
 #include "models/train/simulation.hpp"

@@ -6,7 +6,7 @@
 
 #include <map>
 
-#include "models/train/deck.hpp"
+#include "models/train/importer.hpp"
 #include "models/train/plugin.hpp"
 #include "sweep/study.hpp"
 #include "sweep/validate.hpp"

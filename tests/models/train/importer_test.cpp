@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "models/train/deck.hpp"
+#include "models/train/importer.hpp"
 #include "models/train/input.hpp"
 #include "models/train/plugin.hpp"
 #include "sweep/error.hpp"

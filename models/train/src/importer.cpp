@@ -1,5 +1,5 @@
 // READEM's card deck (MAIN0 card 1, READEM card 2 and the per-car arrays) into a study JSON.
-#include "models/train/deck.hpp"
+#include "models/train/importer.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "models/obstacle/params.hpp"
+#include "models/obstacle/input.hpp"
 
 namespace sweep::obstacle {
 namespace {

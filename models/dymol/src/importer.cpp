@@ -1,4 +1,4 @@
-#include "models/dymol/card_deck.hpp"
+#include "models/dymol/importer.hpp"
 
 #include <cctype>
 #include <cmath>
