@@ -35,7 +35,7 @@
 
 namespace {
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 using so::SmallMatrix;
 using so::SmallVector;
 using golden::ObstacleSystem;

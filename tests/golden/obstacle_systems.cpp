@@ -17,7 +17,7 @@
 namespace golden {
 namespace {
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 using so::SmallVector;
 
 // The EQSOL settings crossing.cpp gives FORCES and MOVEB (a mismatch shows in the capture check).

@@ -19,16 +19,16 @@
 
 namespace golden {
 
-using Residual = std::function<void(const sweep::obstacle::SmallVector&, sweep::obstacle::SmallVector&)>;
+using Residual = std::function<void(const sweep::models::obstacle::SmallVector&, sweep::models::obstacle::SmallVector&)>;
 
 struct ObstacleSystem {
     std::string name;  // e.g. "m151 15.75/142/29.88 legacy: FORCES at position 30"
     Residual residual;
-    sweep::obstacle::SmallVector x0;
-    sweep::obstacle::EqsolSettings settings;
+    sweep::models::obstacle::SmallVector x0;
+    sweep::models::obstacle::EqsolSettings settings;
     // The model's own solve of it: its point (FORCES: EQSOL's x; MOVEB: the CG and pitch after a
     // one-pass MOVEB) and its EQSOL call count.
-    sweep::obstacle::SmallVector model_x;
+    sweep::models::obstacle::SmallVector model_x;
     int model_calls = 0;
     bool model_x_known = true;  // false for a MOVEB that re-solved (bogie or spridler state change)
     // Whether the walk's position (CG x', z', pitch) has the bits of cross()'s history there: the
@@ -38,7 +38,7 @@ struct ObstacleSystem {
 
 // The systems of the crossing of `vehicle` (configs/vehicles/<vehicle>.json) over `obstacle` (height
 // as in the input: >= 0) on level ground, at the 1-based `positions`.
-std::vector<ObstacleSystem> crossing_systems(const std::string& vehicle, const sweep::obstacle::Obstacle& obstacle,
-                                             sweep::obstacle::ToleranceMode tolerance, const std::vector<int>& positions);
+std::vector<ObstacleSystem> crossing_systems(const std::string& vehicle, const sweep::models::obstacle::Obstacle& obstacle,
+                                             sweep::models::obstacle::ToleranceMode tolerance, const std::vector<int>& positions);
 
 }  // namespace golden

@@ -8,7 +8,8 @@
 #include "sweep/input.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::testing {
+namespace sweep::models {
+namespace oscillator {
 namespace {
 
 struct Params {
@@ -148,7 +149,8 @@ public:
 };
 
 }  // namespace
+}  // namespace oscillator
 
-std::shared_ptr<const Model> make_oscillator_model() { return std::make_shared<Oscillator>(); }
+std::shared_ptr<const Model> make_oscillator_model() { return std::make_shared<oscillator::Oscillator>(); }
 
-}  // namespace sweep::testing
+}  // namespace sweep::models

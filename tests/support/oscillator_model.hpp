@@ -8,8 +8,8 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::testing {
+namespace sweep::models {
 
 std::shared_ptr<const Model> make_oscillator_model();
 
-}  // namespace sweep::testing
+}  // namespace sweep::models

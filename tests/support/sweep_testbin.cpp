@@ -5,7 +5,7 @@
 
 int main(int argc, char** argv) {
     auto models = sweep::models::all_models();
-    models.push_back(sweep::testing::make_oscillator_model());
+    models.push_back(sweep::models::make_oscillator_model());
     const sweep::Registry registry(std::move(models));
     return sweep::cli::sweep_main(argc, argv, registry);
 }

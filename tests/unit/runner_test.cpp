@@ -27,7 +27,7 @@ sweep::RunnerSummary run_all(const sweep::Study& study, const sweep::Model& mode
 }
 
 TEST(Runner, ExecuteRunCapturesExceptions) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto study = sweep::parse_study(k_study, "s.json");
     const auto plan = sweep::validate_study(study, *model);
     const auto ok = sweep::execute_run(*model, plan, 0, {});
@@ -40,7 +40,7 @@ TEST(Runner, ExecuteRunCapturesExceptions) {
 }
 
 TEST(Runner, TimeoutIsAnOutcome) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto study = sweep::parse_study(R"({"model": "oscillator", "base": {"sleep_s": 5}})", "s.json");
     const auto plan = sweep::validate_study(study, *model);
     sweep::RunContext context;
@@ -51,7 +51,7 @@ TEST(Runner, TimeoutIsAnOutcome) {
 }
 
 TEST(Runner, StudyCompletesAroundFailures) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto study = sweep::parse_study(k_study, "s.json");
     const auto plan = sweep::validate_study(study, *model);
     const fs::path out = fs::temp_directory_path() / ("sweep-runner-" + std::to_string(::getpid()) + ".h5");
@@ -74,7 +74,7 @@ TEST(Runner, StudyCompletesAroundFailures) {
 // RK4 at h * omega = 100 grows by ~4e6 a step: the state overflows to infinity and then NaN. The
 // run completes, but its numbers mean nothing: flagged, with the outputs named, numbers kept.
 TEST(Runner, NonFiniteOutputsFlagTheRun) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto study = sweep::parse_study(
         R"({"model": "oscillator", "base": {"stiffness_n_per_m": 1e6, "dt_s": 0.1, "t_end_s": 100}})", "s.json");
     const auto plan = sweep::validate_study(study, *model);
@@ -88,7 +88,7 @@ TEST(Runner, NonFiniteOutputsFlagTheRun) {
 }
 
 TEST(Runner, FlaggedRunsAreCountedApart) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto study = sweep::parse_study(
         R"({"model": "oscillator", "base": {"dt_s": 0.1, "t_end_s": 100},
             "axes": [{"param": "stiffness_n_per_m", "values": [10, 1e6, 20, 1e6]}]})", "s.json");

@@ -7,7 +7,7 @@
 
 namespace {
 std::string error_of(const std::string& text) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     try {
         const auto s = sweep::parse_study(text, "s.json");
         sweep::validate_study(s, *model);
@@ -57,7 +57,7 @@ TEST(Validate, ParallelChecksReportTheLowestFailingValue) {
     std::string values = "[";
     for (int k = 0; k < 2000; ++k) values += (k ? ", " : "") + std::string(k == 1234 || k >= 1999 ? "0.005" : "1");
     values += "]";
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto s = sweep::parse_study(R"({"model": "oscillator", "base": {"dt_s": 0.01},
                                           "axes": [{"param": "label", "values": ["a", "b"]}, {"param": "t_end_s", "values": )" +
                                           values + "}]}",
@@ -82,7 +82,7 @@ TEST(Validate, ChecksEachValueAgainstTheOtherAxesFirstValues) {
 }
 
 TEST(Validate, RunLimitNeedsForce) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto s = sweep::parse_study(R"({"model": "oscillator", "limits": {"max_runs": 5},
                                           "axes": [{"param": "mass_kg", "linspace": {"start": 1, "stop": 2, "num": 6}}]})",
                                       "s.json");

@@ -8,7 +8,7 @@
 
 #include "models/obstacle/clear.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 inline constexpr double no_point_below = 1000.0;  // U3: CLO sentinel (the only one that can survive)
@@ -117,4 +117,4 @@ Clearance clear(const Vehicle& v, const Geometry& g, const State& s, ClearMemo* 
     return out;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -11,7 +11,7 @@
 #include "models/obstacle/progress.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 EqsolSettings forces_settings(const Options& o) {
@@ -226,4 +226,4 @@ CrossingResult cross(const Vehicle& v, const Terrain& terrain, const Obstacle& o
     return out;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

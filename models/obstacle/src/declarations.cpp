@@ -7,7 +7,7 @@
 #include "sweep/output_builder.hpp"
 #include "sweep/parameter_builder.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 std::vector<ParameterDecl> support_decls(const std::string& base) {
@@ -185,4 +185,4 @@ const Outputs& declared_outputs() { return built_once<build_outputs>(); }
 const SeriesOutputs& declared_series() { return built_once<build_series>(); }
 const std::vector<OutcomeDecl>& declared_outcomes() { return built_once<build_outcomes>(); }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -6,7 +6,7 @@
 
 #include "models/obstacle/forces.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 struct SupportForce {
@@ -277,4 +277,4 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
     return out;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -16,7 +16,7 @@
 #include "sweep/error.hpp"
 #include "sweep/parameter_builder.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 namespace fortran = sweep::models::fortran;
@@ -254,4 +254,4 @@ sweep::Importer obs78b_vehicle_importer() {
             [](const std::filesystem::path& file) { return read_obs78b_vehicle_file(file); }};
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

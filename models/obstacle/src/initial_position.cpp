@@ -6,7 +6,7 @@
 #include "models/obstacle/atn2.hpp"
 #include "models/obstacle/crossing.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 inline constexpr double start_offset_in = 0.1;            // D14: "1/10 inches" before hub point 2
@@ -121,4 +121,4 @@ State initial_position(const Vehicle& v, const Geometry& g, const Options& o) {
     return s;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -5,7 +5,7 @@
 
 #include "models/obstacle/input.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 Range at_least(double lo) { Range r; r.min = lo; return r; }
@@ -221,4 +221,4 @@ RunInput parse_input(const nlohmann::json& json) {
     return r;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

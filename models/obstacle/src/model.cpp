@@ -15,7 +15,7 @@
 #include "models/obstacle/table_commands.hpp"
 #endif
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 // A solve that ended above its tolerance: where, which solve, how far.
@@ -42,14 +42,14 @@ public:
     std::vector<Importer> importers() const override {
         std::vector<Importer> out{obs78b_vehicle_importer()};
 #if SWEEP_HAVE_OBSTACLE_TABLE
-        for (auto& i : sweep::obstacle_table::importers()) out.push_back(std::move(i));
+        for (auto& i : sweep::models::obstacle::table::importers()) out.push_back(std::move(i));
 #endif
         return out;
     }
     std::vector<Command> commands() const override {
         std::vector<Command> out;
 #if SWEEP_HAVE_OBSTACLE_TABLE
-        for (auto& c : sweep::obstacle_table::commands()) out.push_back(std::move(c));
+        for (auto& c : sweep::models::obstacle::table::commands()) out.push_back(std::move(c));
 #endif
         return out;
     }
@@ -111,12 +111,12 @@ RunResult ObstacleModel::run(const json& input, const RunContext& context) const
 }
 
 }  // namespace
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle
 
 namespace sweep::models {
 
 std::shared_ptr<const sweep::Model> make_obstacle_model() {
-    return std::make_shared<const sweep::obstacle::ObstacleModel>();
+    return std::make_shared<const sweep::models::obstacle::ObstacleModel>();
 }
 
 }  // namespace sweep::models

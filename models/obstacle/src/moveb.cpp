@@ -5,7 +5,7 @@
 #include "models/obstacle/moveb.hpp"
 #include "models/obstacle/sincos_memo.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 inline constexpr double spridler_interference_in = 0.1;  // MOVEB: E < -0.1 -> substitute the spridler
@@ -177,4 +177,4 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     return out;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

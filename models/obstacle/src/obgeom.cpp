@@ -8,7 +8,7 @@
 #include "models/obstacle/geometry.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 // Obstacle polyline before the rotation.
@@ -218,4 +218,4 @@ Geometry obgeom(const Vehicle& v, const Obstacle& ob, double slope, const Geomet
     return g;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -5,7 +5,7 @@
 #include "models/obstacle/vehicle.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 Polar polar(double x, double z) { return {std::hypot(x, z), atn2(z, x)}; }
@@ -131,4 +131,4 @@ Vehicle preprocess(const VehicleInput& in, const PreprocessOptions& options) {
     return v;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

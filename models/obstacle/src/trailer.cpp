@@ -6,7 +6,7 @@
 #include "models/obstacle/moveb.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 inline constexpr double legacy_wheel_tolerance_in = 0.1;  // "both wheel centres within 1/10 inch"
@@ -100,4 +100,4 @@ void place_trailer(const Vehicle& v, const Geometry& g, State& s, const Options&
     trailer_cg(v, s);
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

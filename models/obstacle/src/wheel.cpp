@@ -6,7 +6,7 @@
 #include "models/obstacle/geometry.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 double wheel1(const HubProfile& hub, const Geometry& g, int ih, double xw, double zw, bool angle_snap) {
     const double threshold = angle_snap ? angle_snap_rad : -1.0;
@@ -78,4 +78,4 @@ Placement wheel2(const HubProfile& hub, const Geometry& g, int max_element, doub
     return p;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

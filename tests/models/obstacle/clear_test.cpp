@@ -7,7 +7,7 @@
 #include "models/obstacle/clear.hpp"
 #include "test_support.hpp"
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include "models/obstacle/plugin.hpp"
 #include "test_support.hpp"
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 
 namespace {
 

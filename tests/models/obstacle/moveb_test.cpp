@@ -8,7 +8,7 @@
 #include "models/obstacle/moveb.hpp"
 #include "test_support.hpp"
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 
 namespace {
 

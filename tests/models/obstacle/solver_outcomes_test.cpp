@@ -13,7 +13,7 @@
 #include "models/obstacle/progress.hpp"
 #include "test_support.hpp"
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 
 namespace {
 

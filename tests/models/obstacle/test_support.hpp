@@ -27,15 +27,15 @@ inline nlohmann::json run_input(const nlohmann::json& vehicle, double height, do
             {"obstacle", {{"height_in", height}, {"approach_angle_deg", angle}, {"width_in", width}}}};
 }
 
-inline sweep::obstacle::VehicleInput vehicle_input(const std::string& name) {
+inline sweep::models::obstacle::VehicleInput vehicle_input(const std::string& name) {
     nlohmann::json in = run_input(vehicle_json(name), 1.0, 150.0, 1.0);
-    return sweep::obstacle::parse_input(in).vehicle;
+    return sweep::models::obstacle::parse_input(in).vehicle;
 }
 
 // A two-axle wheeled vehicle with a flat bottom at 10 in: radius 14 in, axles at x 100 and 20 in,
 // loads 1000/1000 lb, hitch at 18 in.
-inline sweep::obstacle::VehicleInput simple_wheeled() {
-    sweep::obstacle::VehicleInput v;
+inline sweep::models::obstacle::VehicleInput simple_wheeled() {
+    sweep::models::obstacle::VehicleInput v;
     v.title = "test jeep";
     v.hitch_height_in = 18.0;
     v.cg_height_in = 24.0;

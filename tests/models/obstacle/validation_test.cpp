@@ -14,7 +14,7 @@
 #include "models/obstacle/crossing.hpp"
 #include "test_support.hpp"
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include "sweep/error.hpp"
 #include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 using models::fixed;
 
@@ -108,4 +108,4 @@ int run_interp(const std::vector<std::string>& args, std::ostream& out, std::ost
     return exit_ok;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

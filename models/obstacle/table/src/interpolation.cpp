@@ -9,7 +9,7 @@
 #include "sweep/units.hpp"
 #include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 using models::fixed;
 
@@ -89,4 +89,4 @@ InterpolatedValues interpolate(const LegacyTable& table, const ObstacleQuery& qu
     return out;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -6,7 +6,7 @@
 #include "models/common/number_text.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 using models::fortran_f;
 using models::fortran_i;
@@ -97,4 +97,4 @@ std::string format_nrmm_table(const NrmmTable& table) {
     return out;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -11,7 +11,7 @@
 #include "sweep/error.hpp"
 #include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 using models::general;
 
@@ -213,4 +213,4 @@ NrmmTable table_from_results(const ResultsTable& results, const std::string& fil
     return table;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -5,7 +5,7 @@
 #include "models/obstacle/table/cli.hpp"
 #include "models/obstacle/table/terrain_file.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 std::vector<sweep::Command> commands() {
     return {
@@ -27,4 +27,4 @@ std::vector<sweep::Importer> importers() {
     };
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -13,7 +13,7 @@
 #include "models/common/fortran_cards.hpp"
 #include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 using models::fixed;
 
@@ -328,4 +328,4 @@ LegacyTable parse_nrmm_table(std::string_view text, const std::string& file) {
     return table;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

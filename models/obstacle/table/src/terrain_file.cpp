@@ -8,7 +8,7 @@
 #include "sweep/error.hpp"
 #include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 using models::general;
 
@@ -192,4 +192,4 @@ json import_terrain_file(const std::filesystem::path& path) {
     return terrain_study_fragment(parse_terrain_file(text.str(), file), file);
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

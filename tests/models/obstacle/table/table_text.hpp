@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-namespace sweep::obstacle_table::test {
+namespace sweep::models::obstacle::table::test {
 
 inline std::string row_text(double clrmin, double foomax, double foo, double h, double a, double w) {
     char buffer[128];
@@ -41,4 +41,4 @@ inline std::string small_table(bool with_vertical_gap = false, bool with_eqsol =
     return text;
 }
 
-}  // namespace sweep::obstacle_table::test
+}  // namespace sweep::models::obstacle::table::test

@@ -11,7 +11,7 @@
 #include "models/obstacle/table/table_reader.hpp"
 #include "sweep/error.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 // One height, one angle, three widths: a clean row, a MOVEB abort, a MOVEB residual flag.
@@ -107,4 +107,4 @@ TEST(FlaggedCells, ACleanTableIsWrittenWithoutTheFlag) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

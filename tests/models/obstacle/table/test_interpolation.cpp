@@ -6,7 +6,7 @@
 #include "sweep/units.hpp"
 #include "table_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 // --angle is OBAA in degrees; the table's AVALS are radians.
@@ -95,4 +95,4 @@ TEST(Interpolation, WarnsAboutCornersFlaggedByEqsol) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -9,7 +9,7 @@
 
 #include "models/obstacle/table/nrmm_table.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -103,4 +103,4 @@ TEST(NrmmTableFormat, ValuesTooWideForTheirFieldAreAsterisks) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

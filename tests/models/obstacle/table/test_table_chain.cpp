@@ -13,7 +13,7 @@
 #include "models/obstacle/table/terrain_file.hpp"
 #include "sweep/units.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 TEST(TableChain, TerrainFileToTableToInterpolation) {
@@ -62,4 +62,4 @@ TEST(TableChain, TerrainFileToTableToInterpolation) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -11,7 +11,7 @@
 #include "sweep/error.hpp"
 #include "table_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 namespace fs = std::filesystem;
@@ -175,4 +175,4 @@ TEST(TableCli, NrmmTableToStdoutAndToAFile) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -8,7 +8,7 @@
 #include "models/obstacle/table/nrmm_table.hpp"
 #include "sweep/error.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 const std::vector<double> heights{3.15, 15.75};
@@ -151,4 +151,4 @@ TEST(TableFromResults, ErrorsSayWhatIsWrong) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -6,7 +6,7 @@
 #include "sweep/error.hpp"
 #include "table_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 TEST(TableReader, ReadsTheSmallTable) {
@@ -94,9 +94,9 @@ TEST(TableReader, BadFilesSayWhereAndWhat) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 TEST(TableReader, AcceptsOtherSpacingAndIdentifiersBesideTheCounts) {
@@ -122,4 +122,4 @@ TEST(TableReader, AsteriskFieldsAreNodesWithoutAValue) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -7,7 +7,7 @@
 #include "models/obstacle/table/terrain_file.hpp"
 #include "sweep/error.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 namespace {
 
 const std::string sample_path = std::string(SWEEP_TEST_DATA_DIR) + "/obstacle/table/terrain_sample.dat";
@@ -153,4 +153,4 @@ TEST(TerrainFile, UnreadableFile) {
 }
 
 }  // namespace
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

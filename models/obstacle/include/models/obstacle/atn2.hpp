@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 inline double atn2(double y, double x) { return (x == 0.0 && y == 0.0) ? 0.0 : std::atan2(y, x); }
 
@@ -13,4 +13,4 @@ inline double snap(double angle, double threshold) { return std::fabs(angle) <= 
 inline constexpr double angle_snap_rad = 0.001;          // U4: WHEEL1/WHEEL2/OBGEOM/initial pitch
 inline constexpr double profile_angle_snap_rad = 0.01;   // U4: bottom-profile angles (".BI" -> 0.01)
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -9,7 +9,7 @@
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 struct Clearance {
     double clearance_in = 0.0;  // MINCLR
@@ -30,4 +30,4 @@ Clearance clear(const Vehicle& vehicle, const Geometry& geometry, const State& s
 // Height of the obstacle polyline (extrapolated beyond its ends) at x.
 double obstacle_height(const Geometry& geometry, double x);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

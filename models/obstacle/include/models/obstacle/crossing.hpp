@@ -14,7 +14,7 @@
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 // Terrain-vehicle data of the control file: per assembly (front support, rear support, trailer).
 struct Terrain {
@@ -68,4 +68,4 @@ CrossingResult cross(const Vehicle& vehicle, const Terrain& terrain, const Obsta
 // The initial position (TEXT steps a-h, listing L2221-2387), exposed for tests.
 State initial_position(const Vehicle& vehicle, const Geometry& geometry, const Options& options);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -7,7 +7,7 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 const std::vector<ParameterDecl>& declared_parameters();
 
@@ -25,4 +25,4 @@ const SeriesOutputs& declared_series();
 
 const std::vector<OutcomeDecl>& declared_outcomes();
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -14,7 +14,7 @@
 
 #include "models/obstacle/small_hybrid.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 struct EqsolSettings {
     double dstep = 0.001;  // DSTEP: absolute finite-difference step
@@ -160,4 +160,4 @@ EqsolResult eqsol(Residual&& residual, SmallVector x0, const EqsolSettings& sett
     return out;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

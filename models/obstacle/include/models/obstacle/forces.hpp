@@ -16,7 +16,7 @@
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 using ForceUnknowns = std::array<double, 6>;  // XN, unscaled
 
@@ -77,4 +77,4 @@ ForcesResult forces(const Vehicle& vehicle, const State& state,
                     const std::array<double, support_slots>& rolling_resistance, const ForceUnknowns& xn,
                     const EqsolSettings& settings, ForcesMemo* memo = nullptr);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -16,7 +16,7 @@
 
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 inline constexpr int breakpoints = 10;
 inline constexpr int elements = 9;
@@ -108,4 +108,4 @@ struct Placement {
 Placement wheel2(const HubProfile& hub, const Geometry& geometry, int max_element, double distance_in,
                  double xp1, double zp1, int halvings, bool angle_snap = true);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -9,7 +9,7 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 // Reads the text of a vehicle file; `file` names it in errors ("FILE: line N: ...").
 nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& file);
@@ -17,4 +17,4 @@ nlohmann::json read_obs78b_vehicle_file(const std::filesystem::path& file);
 
 sweep::Importer obs78b_vehicle_importer();
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

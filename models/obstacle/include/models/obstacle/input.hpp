@@ -15,7 +15,7 @@
 #include "models/obstacle/vehicle.hpp"
 #include "sweep/input.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 struct RunInput {
     VehicleInput vehicle;
@@ -28,4 +28,4 @@ struct RunInput {
 RunInput parse_input(const nlohmann::json& input);
 VehicleInput parse_vehicle(const InputView& vehicle);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -14,7 +14,7 @@
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 struct MovebResult {
     double ssq = 0.0;    // SSQM: sum of ELEV^2 at the returned point
@@ -38,4 +38,4 @@ MovebResult moveb(const Vehicle& vehicle, const Geometry& geometry, State& state
 // trailer support on hub profile 3 behind the hitch, sets THETA(2), the trailer CG, NW(3).
 void place_trailer(const Vehicle& vehicle, const Geometry& geometry, State& state, const Options& options);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -2,7 +2,7 @@
 // default. See README.md "Uncertain readings" for the evidence behind each default.
 #pragma once
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 enum class ToleranceMode { legacy, tight };
 
@@ -24,4 +24,4 @@ struct Options {
     int max_state_passes = 20;       // cap on MOVEB's bogie/spridler re-solve passes (U17 termination)
 };
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -7,7 +7,7 @@
 #include <array>
 #include <cstddef>
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 // Progress of the CG over the last `window` positions: how far the best x' and the range of z'
 // were extended (a climb up a near-vertical face moves z', not x'). A crossing whose progress over
@@ -39,4 +39,4 @@ private:
     double best_x_ = 0.0, z_max_ = 0.0, z_min_ = 0.0;
 };
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 class SinCosMemo {
 public:
@@ -31,4 +31,4 @@ private:
     Value value_{};
 };
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

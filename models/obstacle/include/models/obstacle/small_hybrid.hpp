@@ -22,7 +22,7 @@
 #include "models/obstacle/small_kernels.hpp"
 #include "models/obstacle/small_types.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 namespace small_detail {
 
@@ -369,4 +369,4 @@ private:
     SmallVector wa1_, wa2_, wa3_, wa4_, tau_;
 };
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

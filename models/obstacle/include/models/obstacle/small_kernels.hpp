@@ -22,7 +22,7 @@
 
 #include "models/obstacle/small_types.hpp"
 
-namespace sweep::obstacle::small_kernels {
+namespace sweep::models::obstacle::small_kernels {
 
 using Index = Eigen::Index;
 
@@ -152,4 +152,4 @@ inline void upper_times_plus(const SmallMatrix& r, const SmallVector& v, const S
     for (Index i = 0; i < n; ++i) out[i] = sum[i] + add[i];
 }
 
-}  // namespace sweep::obstacle::small_kernels
+}  // namespace sweep::models::obstacle::small_kernels

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 inline constexpr int small_max = 8;
 using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, small_max, 1>;
@@ -22,4 +22,4 @@ constexpr Eigen::Index size_or(Eigen::Index runtime) {
     return N == Eigen::Dynamic ? runtime : N;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -7,7 +7,7 @@
 
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 // NW: which wheels of a bogie carry load.
 enum class BogieState : int { both = 0, front_only = 1, rear_only = 2, spridler = 3 };
@@ -27,4 +27,4 @@ struct State {
     std::array<BogieState, support_slots> nw{}, nw_previous{};  // NW, NW2
 };
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 inline constexpr int support_slots = 5;
 inline constexpr int front = 0, rear = 1, trailer_axle = 2, front_spridler = 3, rear_spridler = 4;
@@ -125,4 +125,4 @@ struct PreprocessOptions {
 
 Vehicle preprocess(const VehicleInput& input, const PreprocessOptions& options = {});
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

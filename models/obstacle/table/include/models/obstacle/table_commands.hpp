@@ -8,9 +8,9 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 std::vector<sweep::Command> commands();    // nrmm-table, interp
 std::vector<sweep::Importer> importers();  // obs78b-terrain
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -9,7 +9,7 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 inline constexpr const char* nrmm_table_usage = "OUT.h5 [-o FILE] [--allow-flagged]";
 inline constexpr const char* interp_usage = "TABLE --height H --angle A --width W";
@@ -19,4 +19,4 @@ int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& 
 
 int run_interp(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -14,7 +14,7 @@
 
 #include "models/obstacle/table/table_reader.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 struct ObstacleQuery {
     double height_in = 0.0;
@@ -32,4 +32,4 @@ struct InterpolatedValues {
 // Throws FileInputError(file, "line N", ...) when a corner it needs has no value in the table.
 InterpolatedValues interpolate(const LegacyTable& table, const ObstacleQuery& query, const std::string& file);
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

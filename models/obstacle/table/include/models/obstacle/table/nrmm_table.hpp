@@ -25,7 +25,7 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 // The obstacle model's per-run flag output (`flag`).
 enum class RowFlag : int {
@@ -85,4 +85,4 @@ NrmmTable table_from_results(const ResultsTable& results, const std::string& fil
 // run, "height H in, angle A deg, width W in: <status> <code>: <reason>" (terrain order).
 std::vector<std::string> unreliable_cells(const ResultsTable& results, const std::string& file);
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 struct GridNode {
     bool has_value = false;     // false: no row for this obstacle (see `note`)
@@ -40,4 +40,4 @@ struct LegacyTable {
 // Throws FileInputError(file, "line N", message).
 LegacyTable parse_nrmm_table(std::string_view text, const std::string& file);
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

@@ -20,7 +20,7 @@
 
 #include "sweep/model.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
 
 struct TerrainObstacle {
     double height_in = 0.0;           // OBH
@@ -58,4 +58,4 @@ json terrain_study_fragment(const TerrainFile& terrain, const std::string& file)
 // The importer's read(): the file's text -> terrain_study_fragment.
 json import_terrain_file(const std::filesystem::path& path);
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table
