@@ -18,8 +18,10 @@ std::optional<std::string> significant(std::string_view field, Blanks blanks) {
     const std::string_view text = trimmed(field);
     std::string out;
     for (char c : text) {
-        if (!is_blank(c)) out.push_back(c);
-        else if (blanks == Blanks::rejected) return std::nullopt;
+        if (!is_blank(c))
+            out.push_back(c);
+        else if (blanks == Blanks::rejected)
+            return std::nullopt;
     }
     return out;
 }
@@ -90,8 +92,10 @@ std::optional<double> read_real(std::string_view field, int implied_decimals, Bl
     long long exponent = 0;
     if (i < text.size()) {  // E, D or a bare sign, then the exponent's digits
         const char c = text[i];
-        if (c == 'E' || c == 'e' || c == 'D' || c == 'd') ++i;
-        else if (c != '+' && c != '-') return std::nullopt;
+        if (c == 'E' || c == 'e' || c == 'D' || c == 'd')
+            ++i;
+        else if (c != '+' && c != '-')
+            return std::nullopt;
         std::string exp_text;
         if (i < text.size() && (text[i] == '+' || text[i] == '-')) exp_text.push_back(text[i++]);
         bool exp_digit = false;

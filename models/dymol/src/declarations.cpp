@@ -166,7 +166,8 @@ Outputs build_outputs() {
         o.min_load[w] = b.add({"min_load_" + l + "_lb", "lb", "smallest total load on wheel " + up + " (output steps; 0 = lift-off)"});
         o.peak_time[w] = b.add({"peak_time_" + l + "_s", "s", "time of the peak load on wheel " + up});
         o.load_coefficient[w] = b.add({"load_coefficient_" + l, "1", "dynamic load coefficient of wheel " + up + ": peak / static load"});
-        o.liftoff_steps[w] = b.add({"liftoff_steps_" + l, "1", "steps on which wheel " + up + " left the pavement (total load clipped to 0)"});
+        o.liftoff_steps[w] =
+            b.add({"liftoff_steps_" + l, "1", "steps on which wheel " + up + " left the pavement (total load clipped to 0)"});
     }
     o.maysmeter = b.add({"maysmeter_in", "in", "final Maysmeter reading XMAYSA"});
     o.steps = b.add({"steps", "1", "time steps computed"});
@@ -185,7 +186,8 @@ SeriesOutputs build_series() {
     s.time = b.add({"time_s", "s", "time of each output step"});
     s.distance = b.add({"distance_in", "in", "distance travelled by the front axle"});
     for (std::size_t w = 0; w < wheel_count; ++w)
-        s.excitation[w] = b.add({std::string("excitation_") + wheel_labels[w] + "_in", "in", "averaged wheel-path excitation under the wheel"});
+        s.excitation[w] =
+            b.add({std::string("excitation_") + wheel_labels[w] + "_in", "in", "averaged wheel-path excitation under the wheel"});
     for (std::size_t w = 0; w < wheel_count; ++w)
         s.load[w] = b.add({std::string("load_") + wheel_labels[w] + "_lb", "lb", "total wheel load"});
     s.maysmeter = b.add({"maysmeter_in", "in", "accumulated Maysmeter reading"});

@@ -110,20 +110,28 @@ std::vector<ParameterDecl> build_parameters() {
 Outputs build_outputs() {
     OutputBuilder b;
     Outputs o;
-    o.clrmin = b.add({"clrmin_in", "in", "CLRMIN: minimum vertical clearance over the crossing (< 0: interference), capped at clrmin_start_in", false, "clrmin"});
+    o.clrmin =
+        b.add({"clrmin_in", "in", "CLRMIN: minimum vertical clearance over the crossing (< 0: interference), capped at clrmin_start_in",
+               false, "clrmin"});
     o.foomax = b.add({"foomax_lb", "lb", "FOOMAX: largest summed tractive force FSUM over the positions", false, "foomax"});
     o.foo = b.add({"foo_lb", "lb", "FOO: mean FSUM, negative (braking) values weighted by RAF", false, "foo"});
-    o.flag = b.add({"flag", "1", "0 normal, 1 flat ground (180 deg), 2 angle + grade beyond vertical (no physics), 3 solver failure", false, ""});
+    o.flag = b.add(
+        {"flag", "1", "0 normal, 1 flat ground (180 deg), 2 angle + grade beyond vertical (no physics), 3 solver failure", false, ""});
     o.hovals = b.add({"hovals_in", "in", "HOVALS: obstacle height or depth (positive)", false, ""});
     o.avals = b.add({"avals_rad", "rad", "AVALS: approach angle OBAA in radians", false, ""});
     o.wvals = b.add({"wvals_in", "in", "WVALS: obstacle width", false, ""});
-    o.clrmin_location = b.add({"clrmin_location", "1", "IDXCLR: where CLRMIN occurs: N obstacle point N, 10000N unit-1 bottom point N, 100N unit-2 point N, 1111 hitch", false, ""});
+    o.clrmin_location = b.add(
+        {"clrmin_location", "1",
+         "IDXCLR: where CLRMIN occurs: N obstacle point N, 10000N unit-1 bottom point N, 100N unit-2 point N, 1111 hitch", false, ""});
     o.clrmin_position = b.add({"clrmin_position", "1", "LOCATC: position number (1-based) of CLRMIN", false, ""});
     o.foomax_position = b.add({"foomax_position", "1", "LOCATF: position number (1-based) of FOOMAX", false, ""});
     o.positions = b.add({"positions", "1", "ILOC: number of evaluated positions", false, ""});
     o.step = b.add({"step_in", "in", "STEP: CG advance per position", false, ""});
-    o.max_forces_ssq = b.add({"max_forces_ssq", "lb^2", "largest FORCES residual sum of squares over the positions (lb^2 and (lb in)^2 mixed, as in OBS78B)", false, ""});
-    o.last_forces_ssq = b.add({"last_forces_ssq", "lb^2", "FORCES residual sum of squares at the last position (the listing's EQSOL CANNOT SOLVE test)", false, ""});
+    o.max_forces_ssq =
+        b.add({"max_forces_ssq", "lb^2",
+               "largest FORCES residual sum of squares over the positions (lb^2 and (lb in)^2 mixed, as in OBS78B)", false, ""});
+    o.last_forces_ssq = b.add({"last_forces_ssq", "lb^2",
+                               "FORCES residual sum of squares at the last position (the listing's EQSOL CANNOT SOLVE test)", false, ""});
     o.forces_failed = b.add({"forces_failed_positions", "1", "positions whose FORCES residual sum of squares exceeds 100", false, ""});
     o.max_moveb_ssq = b.add({"max_moveb_ssq_in2", "in^2", "largest MOVEB residual sum of squares (SSQM) over the positions", false, ""});
     o.weight = b.add({"vehicle_weight_lb", "lb", "loaded weight of all units", false, ""});
@@ -136,8 +144,7 @@ std::vector<OutcomeDecl> build_outcomes() {
     return {
         {"flat", "ok", "flag 1: flat ground (180 deg or zero height); CLRMIN, FOOMAX and FOO of level ground",
          "OBS78B listing: OBGEOM divides by zero at 180 deg (E1); models/obstacle/README.md E9"},
-        {"beyond_vertical", "flagged",
-         "flag 2: |grade| + |180 - approach angle| >= 90 deg; no physics run, CLRMIN, FOOMAX and FOO are NaN",
+        {"beyond_vertical", "flagged", "flag 2: |grade| + |180 - approach angle| >= 90 deg; no physics run, CLRMIN, FOOMAX and FOO are NaN",
          "User's Guide Vol. II Sec. 4.3: \"OBSTACLE ANGLE-GRADE COMBINATION EXCEEDS VERTICAL\" printed instead of a row (U20)"},
         {"solver_failure", "flagged",
          "flag 3: FORCES ended with a residual sum of squares above 100 at some position, or MOVEB's bogie/spridler "
@@ -145,7 +152,8 @@ std::vector<OutcomeDecl> build_outcomes() {
          "OBS78B listing: \"EQSOL CANNOT SOLVE FORCE & MOMENT EQS.\" (D18)"},
         {"moveb_aborted", "flagged",
          "flag 3: MOVEB ended with SSQM above 100: the listing abandoned the obstacle and wrote no row; the numbers "
-         "are those gathered up to that position", "OBS78B listing, MOVEB return test (U14)"},
+         "are those gathered up to that position",
+         "OBS78B listing, MOVEB return test (U14)"},
         {"moveb_residual", "flagged",
          "MOVEB ended above its tolerance ACC = 0.1 STEP in^2 (tight: 1e-14) but not above 100 at some position: the "
          "vehicle was placed off its hub profiles or off the STEP constraint; the numbers are the listing's",
@@ -157,7 +165,8 @@ std::vector<OutcomeDecl> build_outcomes() {
          "OBS78B listing: FORCES' EQSOL call (ACC = 1., U21) and the SSQ > 100 test of FORMAT 962 (D18)"},
         {"not_converged", "failed",
          "no forward progress of the CG over 50 positions (\"no progress at x = ... in\"), or more than 200 000 "
-         "positions without reaching the exit", "sweep (the listing has no cap)"},
+         "positions without reaching the exit",
+         "sweep (the listing has no cap)"},
         {"diverged", "failed", "a non-finite vehicle state", "sweep"},
     };
 }

@@ -67,24 +67,44 @@ namespace {
 Outputs build_outputs() {
     OutputBuilder b;
     Outputs o;
-    o.impacted_buff_force = b.add({"impacted_coupler_peak_buff_force_kips", "kips", "most negative (compressive) force at the impacted coupler (cars IM-1, IM)", false, "peak_buff_force_kips"});
-    o.impacted_buff_time = b.add({"impacted_coupler_peak_buff_time_s", "s", "time of impacted_coupler_peak_buff_force_kips (NaN: never in compression)", false, "", "never in compression"});
-    o.impacted_draft_force = b.add({"impacted_coupler_peak_draft_force_kips", "kips", "most positive (tensile) force at the impacted coupler (0 when never in tension)"});
-    o.impacted_draft_time = b.add({"impacted_coupler_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", false, "", "never in tension"});
-    o.coupler_buff_force = b.add({"coupler_{i}_peak_buff_force_kips", "kips", "most negative force P(i+1) of coupler i (cars i, i+1)", true, ""});
-    o.coupler_buff_time = b.add({"coupler_{i}_peak_buff_time_s", "s", "time of the peak buff force (NaN: never in compression)", true, "", "never in compression"});
+    o.impacted_buff_force =
+        b.add({"impacted_coupler_peak_buff_force_kips", "kips", "most negative (compressive) force at the impacted coupler (cars IM-1, IM)",
+               false, "peak_buff_force_kips"});
+    o.impacted_buff_time =
+        b.add({"impacted_coupler_peak_buff_time_s", "s", "time of impacted_coupler_peak_buff_force_kips (NaN: never in compression)", false,
+               "", "never in compression"});
+    o.impacted_draft_force = b.add({"impacted_coupler_peak_draft_force_kips", "kips",
+                                    "most positive (tensile) force at the impacted coupler (0 when never in tension)"});
+    o.impacted_draft_time = b.add(
+        {"impacted_coupler_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", false, "", "never in tension"});
+    o.coupler_buff_force =
+        b.add({"coupler_{i}_peak_buff_force_kips", "kips", "most negative force P(i+1) of coupler i (cars i, i+1)", true, ""});
+    o.coupler_buff_time = b.add(
+        {"coupler_{i}_peak_buff_time_s", "s", "time of the peak buff force (NaN: never in compression)", true, "", "never in compression"});
     o.coupler_draft_force = b.add({"coupler_{i}_peak_draft_force_kips", "kips", "most positive force of coupler i", true, ""});
-    o.coupler_draft_time = b.add({"coupler_{i}_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", true, "", "never in tension"});
-    o.coupler_disengaged = b.add({"coupler_{i}_disengaged", "1", "ICD(i): 1 if the coupler offset exceeded the coupler height (override)", true, ""});
-    o.coupler_disengagement_time = b.add({"coupler_{i}_disengagement_time_s", "s", "time ICD(i) was raised (NaN: never)", true, "", "never disengaged"});
+    o.coupler_draft_time =
+        b.add({"coupler_{i}_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", true, "", "never in tension"});
+    o.coupler_disengaged =
+        b.add({"coupler_{i}_disengaged", "1", "ICD(i): 1 if the coupler offset exceeded the coupler height (override)", true, ""});
+    o.coupler_disengagement_time =
+        b.add({"coupler_{i}_disengagement_time_s", "s", "time ICD(i) was raised (NaN: never)", true, "", "never disengaged"});
     o.car_peak_front_truck = b.add({"car_{i}_peak_front_truck_force_kips", "kips", "largest front truck vertical force FT(i)", true, ""});
     o.car_peak_rear_truck = b.add({"car_{i}_peak_rear_truck_force_kips", "kips", "largest rear truck vertical force RT(i)", true, ""});
-    o.car_front_liftoff_time = b.add({"car_{i}_front_truck_liftoff_time_s", "s", "first accepted time the body left the front truck spring (FT = 0; NaN: never)", true, "", "never lifted off"});
-    o.car_rear_liftoff_time = b.add({"car_{i}_rear_truck_liftoff_time_s", "s", "same for the rear truck (NaN: never)", true, "", "never lifted off"});
-    o.car_front_separation_time = b.add({"car_{i}_front_truck_separation_time_s", "s", "time IFT(i) was raised: lift past the bolster pin length (NaN: never)", true, "", "never separated"});
-    o.car_rear_separation_time = b.add({"car_{i}_rear_truck_separation_time_s", "s", "time IRT(i) was raised (NaN: never)", true, "", "never separated"});
-    o.car_max_lading_displacement = b.add({"car_{i}_max_lading_displacement_in", "in", "largest |xL - x| of the lading relative to its car (lading options; NaN otherwise)", true, "", "no lading degree of freedom"});
-    o.car_final_velocity = b.add({"car_{i}_final_velocity_in_per_s", "in/s", "body velocity dx/dt at t_end_s (negative = toward -x)", true, ""});
+    o.car_front_liftoff_time =
+        b.add({"car_{i}_front_truck_liftoff_time_s", "s", "first accepted time the body left the front truck spring (FT = 0; NaN: never)",
+               true, "", "never lifted off"});
+    o.car_rear_liftoff_time =
+        b.add({"car_{i}_rear_truck_liftoff_time_s", "s", "same for the rear truck (NaN: never)", true, "", "never lifted off"});
+    o.car_front_separation_time =
+        b.add({"car_{i}_front_truck_separation_time_s", "s", "time IFT(i) was raised: lift past the bolster pin length (NaN: never)", true,
+               "", "never separated"});
+    o.car_rear_separation_time =
+        b.add({"car_{i}_rear_truck_separation_time_s", "s", "time IRT(i) was raised (NaN: never)", true, "", "never separated"});
+    o.car_max_lading_displacement = b.add({"car_{i}_max_lading_displacement_in", "in",
+                                           "largest |xL - x| of the lading relative to its car (lading options; NaN otherwise)", true, "",
+                                           "no lading degree of freedom"});
+    o.car_final_velocity =
+        b.add({"car_{i}_final_velocity_in_per_s", "in/s", "body velocity dx/dt at t_end_s (negative = toward -x)", true, ""});
     o.derivative_calls = b.add({"derivative_calls", "1", "FCT calls made by RKGS"});
     o.step_halvings = b.add({"step_halvings", "1", "halvings forced by the RKGS error test (beyond the one per step doubling)"});
     o.max_ihlf = b.add({"max_ihlf", "1", "largest IHLF (bisections of the initial increment) reached"});

@@ -174,9 +174,8 @@ void TrainSystem::derivatives(const std::vector<double>& y, std::vector<double>&
         dery[i1 + 2] = y[i1 + 3];
         dery[i1 + 3] = (v[i] - v[i + 1] - w_[i] - wl_[i] + f_.ft[i] + f_.rt[i]) / (w_[i] + wl_[i]) * g;
         dery[i1 + 4] = y[i1 + 5];
-        dery[i1 + 5] = (p[i] * (e_[i] - c_[i] * th) - p[i + 1] * (e_[i] + c_[i] * th) +
-                        v[i] * (c_[i] + e_[i] * th) + v[i + 1] * (c_[i] - e_[i] * th) +
-                        f_.ft[i] * (b_[i] + h_[i] * th) - f_.rt[i] * (b_[i] - h_[i] * th) -
+        dery[i1 + 5] = (p[i] * (e_[i] - c_[i] * th) - p[i + 1] * (e_[i] + c_[i] * th) + v[i] * (c_[i] + e_[i] * th) +
+                        v[i + 1] * (c_[i] - e_[i] * th) + f_.ft[i] * (b_[i] + h_[i] * th) - f_.rt[i] * (b_[i] - h_[i] * th) -
                         f_.fh[i] * (h_[i] - b_[i] * th) - f_.rh[i] * (h_[i] + b_[i] * th)) /
                        rmi_[i];
         std::size_t j1 = 0;

@@ -32,7 +32,7 @@ double printed_value(const PrintRecord& record, DegreesOfFreedom dof, int nc, st
     }
     const ForceTable& f = record.forces;
     const std::pair<const char*, const std::vector<double>*> table[] = {
-        {"P", &f.p}, {"V", &f.v}, {"X1", &f.x1}, {"X2", &f.x2}, {"XC", &f.xc}, {"FL", &f.fl}, {"FH", &f.fh},
+        {"P", &f.p},   {"V", &f.v},   {"X1", &f.x1}, {"X2", &f.x2}, {"XC", &f.xc}, {"FL", &f.fl}, {"FH", &f.fh},
         {"RH", &f.rh}, {"FT", &f.ft}, {"RT", &f.rt}, {"FD", &f.fd}, {"RD", &f.rd}, {"SP", &f.sp}};
     for (const auto& [key, values] : table) {
         if (name == key) return (*values)[i];

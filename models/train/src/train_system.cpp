@@ -8,12 +8,10 @@
 namespace sweep::models::train {
 
 TrainSystem::TrainSystem(const Problem& problem, const SimulationOptions& options, Simulation& out)
-    : problem_(problem), options_(options), out_(out), nc_(static_cast<int>(problem.cars.size())),
-      dof_(problem.dof) {
+    : problem_(problem), options_(options), out_(out), nc_(static_cast<int>(problem.cars.size())), dof_(problem.dof) {
     const auto n = static_cast<std::size_t>(nc_) + 2;
-    for (auto* a : {&w_, &wl_, &wt_, &c_, &b_, &h_, &e_, &rmi_, &y0_, &x_, &dx_, &ddx_, &yy_, &dy_, &th_,
-                    &dth_, &xl_, &dxl_, &xf_, &dxf_, &xr_, &dxr_, &xt_, &dxt_, &ddxt_, &yf_, &yr_, &xco_,
-                    &spo_})
+    for (auto* a : {&w_,   &wl_, &wt_,  &c_,  &b_,   &h_,  &e_,   &rmi_, &y0_,  &x_,    &dx_, &ddx_, &yy_,  &dy_, &th_,
+                    &dth_, &xl_, &dxl_, &xf_, &dxf_, &xr_, &dxr_, &xt_,  &dxt_, &ddxt_, &yf_, &yr_,  &xco_, &spo_})
         a->assign(n, 0.0);
     gear_.resize(n);
     spring_.resize(n);
@@ -34,18 +32,20 @@ TrainSystem::TrainSystem(const Problem& problem, const SimulationOptions& option
         rmi_[i] = car.pitch_inertia_kip_in_s2;
         y0_[i] = static_truck_displacement(car);
         gear_[i] = draft_gear(car);
-        spring_[i] = TruckSpring{car.truck_vertical_stiffness_kips_per_in, car.bolster_stiffness_kips_per_in,
-                                 car.truck_spring_travel_in, car.truck_friction, problem.truck_friction, y0_[i]};
+        spring_[i] = TruckSpring{car.truck_vertical_stiffness_kips_per_in,
+                                 car.bolster_stiffness_kips_per_in,
+                                 car.truck_spring_travel_in,
+                                 car.truck_friction,
+                                 problem.truck_friction,
+                                 y0_[i]};
         lading_[i] = RidingMass{car.lading_friction_coeff, car.lading_stiffness_kips_per_in, wl_[i]};
-        truck_[i] = RidingMass{car.truck_horizontal_friction_coeff, car.truck_horizontal_stiffness_kips_per_in,
-                               wt_[i]};
+        truck_[i] = RidingMass{car.truck_horizontal_friction_coeff, car.truck_horizontal_stiffness_kips_per_in, wt_[i]};
     }
     for (int i = 1; i < nc_; ++i) {
         const Car& a = problem.cars[i - 1];
         const Car& b = problem.cars[i];
         pair_[i] = VerticalCouplerPair{a.coupler_vertical_friction_coeff, a.coupler_vertical_stiffness_kips_per_in,
-                                       b.coupler_vertical_stiffness_kips_per_in, a.vertical_coupler_slack_in,
-                                       b.vertical_coupler_slack_in};
+                                       b.coupler_vertical_stiffness_kips_per_in, a.vertical_coupler_slack_in, b.vertical_coupler_slack_in};
     }
     f_.resize(nc_);
     out_.couplers.assign(static_cast<std::size_t>(std::max(nc_ - 1, 0)), CouplerSummary{});
@@ -73,7 +73,7 @@ void TrainSystem::initial_state(std::vector<double>& y, std::vector<double>& der
         switch (dof_) {
         case DegreesOfFreedom::body: break;
         case DegreesOfFreedom::lading: y[at(base + 2 * (i - 1) + 1)] = speed; break;  // 33
-        case DegreesOfFreedom::trucks: {  // 35
+        case DegreesOfFreedom::trucks: {                                              // 35
             const int j = base + 4 * (i - 1) + 1;
             y[at(j)] = speed;
             y[at(j + 2)] = speed;

@@ -37,9 +37,7 @@ public:
 private:
     std::size_t at(int k) const { return static_cast<std::size_t>(k); }
 
-    double lading_offset(int i) const {
-        return has_lading(dof_) && wl_[i] != 0.0 ? std::abs(xl_[i] - x_[i]) : 0.0;
-    }
+    double lading_offset(int i) const { return has_lading(dof_) && wl_[i] != 0.0 ? std::abs(xl_[i] - x_[i]) : 0.0; }
 
     // HCF over the consist.
     void hcf();

@@ -39,9 +39,9 @@ TEST(FortranOutput, OverflowIsAsterisks) {
 
 TEST(FortranInput, ImpliedDecimalsBlanksAndExponents) {
     EXPECT_DOUBLE_EQ(*read_real("      3.15", 2), 3.15);
-    EXPECT_DOUBLE_EQ(*read_real("       315", 2), 3.15);  // no point: 2 implied decimals
-    EXPECT_DOUBLE_EQ(*read_real(" 1 12.0 0 ", 2), 112.0);   // BLANK='NULL': blanks ignored
-    EXPECT_DOUBLE_EQ(*read_real("          ", 2), 0.0);     // all blank: zero
+    EXPECT_DOUBLE_EQ(*read_real("       315", 2), 3.15);   // no point: 2 implied decimals
+    EXPECT_DOUBLE_EQ(*read_real(" 1 12.0 0 ", 2), 112.0);  // BLANK='NULL': blanks ignored
+    EXPECT_DOUBLE_EQ(*read_real("          ", 2), 0.0);    // all blank: zero
     EXPECT_DOUBLE_EQ(*read_real("  1.5E+02", 2), 150.0);
     EXPECT_DOUBLE_EQ(*read_real("    -.5", 2), -0.5);
     EXPECT_EQ(*read_real("  150", 3), 0.15);     // F5.3 without a point: 3 implied decimals

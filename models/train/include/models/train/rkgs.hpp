@@ -24,10 +24,10 @@
 namespace sweep::models::train {
 
 struct RkgsStats {
-    long derivative_calls = 0;   // FCT calls
-    long error_halvings = 0;     // halvings forced by DELT > PRMT(4) (labels 25-26)
-    long accepted_steps = 0;     // accepted double steps
-    int max_ihlf = 0;            // largest IHLF reached
+    long derivative_calls = 0;  // FCT calls
+    long error_halvings = 0;    // halvings forced by DELT > PRMT(4) (labels 25-26)
+    long accepted_steps = 0;    // accepted double steps
+    int max_ihlf = 0;           // largest IHLF reached
 };
 
 enum class RkgsStatus {
@@ -178,7 +178,7 @@ private:
                 halve();
                 continue;
             }
-            const int imod = istep_ / 2;   // 20
+            const int imod = istep_ / 2;  // 20
             if (istep_ != imod + imod) {  // 21-22: first half step done
                 fct(x_);
                 for (std::size_t i = 0; i < n_; ++i) {
@@ -190,8 +190,8 @@ private:
             }
             delt_ = 0.;  // 23-24
             for (std::size_t i = 0; i < n_; ++i) delt_ = delt_ + AUX(8, i) * std::abs(AUX(4, i) - y_[i]);
-            if (delt_ <= prmt_[3]) return true;  // 28: result values are good
-            if (ihlf_ >= 10) return false;       // 25 -> 36
+            if (delt_ <= prmt_[3]) return true;                          // 28: result values are good
+            if (ihlf_ >= 10) return false;                               // 25 -> 36
             for (std::size_t i = 0; i < n_; ++i) AUX(4, i) = AUX(5, i);  // 26-27
             istep_ = istep_ + istep_ - 4;
             x_ = x_ - h_;
@@ -227,7 +227,7 @@ private:
         istep_ = istep_ / 2;
         h_ = h_ + h_;
         if (ihlf_ >= 0) {
-            const int imod = istep_ / 2;                               // 33
+            const int imod = istep_ / 2;                             // 33
             if (istep_ == imod + imod && delt_ <= .02 * prmt_[3]) {  // 34-35
                 ihlf_ = ihlf_ - 1;
                 istep_ = istep_ / 2;
