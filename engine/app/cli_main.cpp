@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "did_you_mean.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/provenance.hpp"
@@ -15,11 +17,80 @@
 namespace sweep::cli {
 namespace {
 
-// --help and --version print and exit 0; a wrong option is bad input.
-int parse_error_exit(const CLI::App& app, const CLI::ParseError& e) {
+std::vector<CLI::App*> commands_of(CLI::App& app) {
+    return app.get_subcommands([](CLI::App*) { return true; });
+}
+
+CLI::App* command_named(CLI::App& app, const std::string& name) {
+    for (auto* command : commands_of(app))
+        if (command->check_name(name)) return command;
+    return nullptr;
+}
+
+std::string suggestion(const std::string& typed, const std::vector<std::string>& names) {
+    const auto best = closest_name(typed, names);
+    return best ? "; did you mean '" + *best + "'?" : "";
+}
+
+// The command named first on the command line (before any option), or nullptr.
+CLI::App* chosen_command(CLI::App& app, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg.empty() || arg[0] == '-') continue;
+        return command_named(app, arg);
+    }
+    return nullptr;
+}
+
+// An option the command does not know, with its nearest known name: "--forse" -> "--force".
+std::string unknown_option_hint(CLI::App& command, int argc, char** argv) {
+    std::vector<std::string> names;
+    for (const auto* option : command.get_options()) {
+        for (const auto& l : option->get_lnames()) names.push_back("--" + l);
+        for (const auto& s : option->get_snames()) names.push_back("-" + s);
+    }
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg == "--") break;
+        if (arg.size() < 2 || arg[0] != '-' || (arg[1] >= '0' && arg[1] <= '9') || arg[1] == '.') continue;
+        arg = arg.substr(0, arg.find('='));
+        if (std::find(names.begin(), names.end(), arg) != names.end()) continue;
+        if (arg.rfind("--", 0) != 0 && arg.size() > 2) continue;  // -j4: a short flag with its value
+        return "sweep " + command.get_name() + ": unknown option '" + printable(arg) + "'" + suggestion(arg, names);
+    }
+    return {};
+}
+
+// --help and --version print and exit 0; a wrong command or option is bad input, with the nearest
+// right one when it is close.
+int parse_error_exit(CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    if (auto* command = chosen_command(app, argc, argv)) {
+        if (const auto hint = unknown_option_hint(*command, argc, argv); !hint.empty()) {
+            std::cerr << hint << " (see sweep " << command->get_name() << " --help)\n";
+            return Exit::bad_input;
+        }
+    }
     std::cerr << "sweep: " << printable(e.what()) << " (see sweep --help)\n";
     return Exit::bad_input;
+}
+
+// The first word must be a command: "sweep rn" says which one was probably meant.
+int unknown_command_exit(CLI::App& app, const std::string& typed) {
+    std::vector<std::string> names;
+    for (auto* command : commands_of(app)) names.push_back(command->get_name());
+    std::cerr << "sweep: '" << printable(typed) << "' is not a sweep command" << suggestion(typed, names)
+              << " (sweep --help lists them)\n";
+    return Exit::bad_input;
+}
+
+std::string version_text() {
+    std::string text = std::string("sweep ") + build::version() + " (commit " + build::git_commit();
+    if (build::git_dirty()) text += ", with uncommitted changes";
+    text += "; " + std::string(build::build_type()) + " build, " + build::compiler() + ")\n";
+    text += std::string("Eigen ") + build::eigen_version() + ", oneTBB " + build::tbb_version() + ", HDF5 " +
+            build::hdf5_version() + ", nlohmann-json " + build::nlohmann_json_version() + ", CLI11 " + build::cli11_version();
+    return text;
 }
 
 }  // namespace
@@ -72,6 +143,7 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
 
     CLI::App app{"sweep: parallel parametric sweeps of the OBS78B obstacle, DYMOL and train action models"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", version_text, "print the version, commit and build, then exit");
     setup_run(app, context);
     setup_plan(app, context);
     setup_validate(app, context);
@@ -84,10 +156,15 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_plot(app, context);
     setup_model_commands(app, context);
 
+    if (argc == 1) {
+        std::cerr << "sweep: a command is required, e.g. sweep run STUDY.json (sweep --help lists them)\n";
+        return Exit::bad_input;
+    }
+    if (argv[1][0] != '-' && command_named(app, argv[1]) == nullptr) return unknown_command_exit(app, argv[1]);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return parse_error_exit(app, e);
+        return parse_error_exit(app, e, argc, argv);
     } catch (const std::exception& e) {
         return report_failure(e, std::cerr);
     }
