@@ -1,6 +1,8 @@
 #include "progress.hpp"
 
 #include <cmath>
+
+#include "durations.hpp"
 #include <unistd.h>
 
 namespace sweep::cli {
@@ -14,15 +16,16 @@ std::string ProgressPrinter::line(const Progress& p) const {
     const double rate = p.elapsed_s > 0 ? static_cast<double>(p.done) / p.elapsed_s : 0.0;
     const double eta = rate > 0 ? static_cast<double>(p.total - p.done) / rate : 0.0;
     char buffer[160];
-    std::snprintf(buffer, sizeof buffer, "%llu/%llu runs (%.0f %%), %llu failed, %.1f runs/s, ETA %.0f s",
+    std::snprintf(buffer, sizeof buffer, "%llu/%llu runs (%.0f %%), %llu failed, %.1f runs/s, ETA %s",
                   static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total),
                   p.total ? 100.0 * static_cast<double>(p.done) / static_cast<double>(p.total) : 100.0,
-                  static_cast<unsigned long long>(p.failed), rate, eta);
+                  static_cast<unsigned long long>(p.failed), rate, human_duration(eta).c_str());
     return buffer;
 }
 
 void ProgressPrinter::update(const Progress& p) {
-    if (quiet_ || p.total == 0) return;
+    // A study done within a second needs no progress: its summary line says it all.
+    if (quiet_ || p.total == 0 || p.elapsed_s < silent_first_s) return;
     if (tty_) {
         // at most ~10 redraws a second: never a measurable cost
         if (p.done != p.total && p.elapsed_s - last_print_s_ < 0.1) return;

@@ -1,4 +1,5 @@
-// Progress reporting: one updating line on a terminal, a line about every 10 % (or 30 s) otherwise.
+// Progress reporting: one updating line on a terminal, a line about every 10 % (or 30 s) otherwise;
+// nothing during the first second.
 #pragma once
 
 #include <cstdio>
@@ -13,6 +14,8 @@ public:
     ProgressPrinter(bool quiet, std::FILE* stream);
     void update(const Progress& progress);
     void finish();
+
+    static constexpr double silent_first_s = 1.0;
 
 private:
     std::string line(const Progress& progress) const;

@@ -232,7 +232,7 @@ class GridStudy(TempDirTest):
 
     def test_progress_is_one_updating_line_on_a_terminal_and_decile_lines_otherwise(self):
         import pty
-        study = self.write_study("p.json", {"model": "oscillator", "base": {"sleep_s": 0.02},
+        study = self.write_study("p.json", {"model": "oscillator", "base": {"sleep_s": 0.1},
                                             "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.1, "num": 40}}]})
         master, slave = pty.openpty()
         process = subprocess.Popen([TESTBIN, "run", study, "-o", self.path("tty.h5"), "-j", "2"], stdin=slave, stdout=slave,
@@ -253,12 +253,15 @@ class GridStudy(TempDirTest):
         self.assertEqual(process.returncode, 0, text)
         self.assertIn("\r\x1b[K", text)  # redrawn in place
         self.assertIn("40/40 runs (100 %), 0 failed", text)
-        self.assertRegex(text, r"runs/s, ETA \d+ s")
+        self.assertRegex(text, r"runs/s, ETA \d+\.\d s")
         self.assertLessEqual(text.count("\n"), 3)  # the progress line, the summary: not a line per run
         piped = run(["run", study, "-o", self.path("pipe.h5"), "-j", "2"], check=0).stderr.splitlines()
         progress = [l for l in piped if "runs (" in l]
-        self.assertEqual(len(progress), 10, piped)  # about every 10 %
+        # about every 10 % once the first second has passed (the study takes ~2 s at -j2)
+        self.assertTrue(3 <= len(progress) <= 8, piped)
         self.assertTrue(progress[-1].startswith("sweep: 40/40 runs (100 %), 0 failed"))
+        fast = self.write_study("fast.json", {"model": "oscillator", "axes": [{"param": "x0_m", "values": [0.1, 0.2]}]})
+        self.assertEqual([l for l in run(["run", fast, "-o", self.path("fast.h5")], check=0).stderr.splitlines() if "runs (" in l], [])
         self.assertEqual(run(["run", study, "-o", self.path("quiet.h5"), "-q"], check=0).stderr, "")
 
     def test_existing_output_needs_force(self):

@@ -5,4 +5,4 @@ sweep_add_test(engine_unit_tests LABEL unit
   DEFINITIONS SWEEP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 # The command line's own helpers (sweep submit's quoting, #SBATCH checks, scripts, subprocess, exit codes).
-sweep_add_test(cli_unit_tests LABEL unit SOURCES submit_scripts_test.cpp exit_code_test.cpp LINK sweep_cli)
+sweep_add_test(cli_unit_tests LABEL unit SOURCES submit_scripts_test.cpp exit_code_test.cpp cli_text_test.cpp LINK sweep_cli)
