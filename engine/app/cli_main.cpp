@@ -56,7 +56,8 @@ std::string unknown_option_hint(CLI::App& command, int argc, char** argv) {
         arg = arg.substr(0, arg.find('='));
         if (std::find(names.begin(), names.end(), arg) != names.end()) continue;
         if (arg.rfind("--", 0) != 0 && arg.size() > 2) continue;  // -j4: a short flag with its value
-        return "sweep " + command.get_name() + ": unknown option '" + printable(arg) + "'" + suggestion(arg, names);
+        // a one-letter option is one edit from every other: no guess
+        return "sweep " + command.get_name() + ": unknown option '" + printable(arg) + "'" + (arg.size() > 2 ? suggestion(arg, names) : "");
     }
     return {};
 }

@@ -28,6 +28,10 @@ class MistypesTest(unittest.TestCase):
         r = run(["plan", "study.json", "--stict"], binary=SWEEP)
         self.assertEqual(r.stderr, "sweep plan: unknown option '--stict'; did you mean '--strict'? (see sweep plan --help)\n")
 
+    def test_unknown_short_option_has_no_guess(self):
+        r = run(["info", "-z", "x.h5"], binary=SWEEP)
+        self.assertEqual(r.stderr, "sweep info: unknown option '-z' (see sweep info --help)\n")
+
     def test_option_after_a_short_flag_with_value(self):
         r = run(["run", "-j2", "--resme", "study.json"], binary=SWEEP)
         self.assertEqual(r.returncode, 2)
