@@ -113,6 +113,9 @@ void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict
 int report_failure(const std::exception& e, std::ostream& err) {
     if (const auto* error = dynamic_cast<const Error*>(&e)) {
         err << "sweep: " << printable(e.what(), true) << '\n';
+        if (const auto* file_error = dynamic_cast<const FileInputError*>(&e)) {
+            for (const auto& other : file_error->also()) err << "sweep: " << printable(other, true) << '\n';
+        }
         return error->exit_code();
     }
     if (dynamic_cast<const std::filesystem::filesystem_error*>(&e) || dynamic_cast<const std::ios_base::failure*>(&e)) {

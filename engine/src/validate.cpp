@@ -139,26 +139,65 @@ void check_value(const ParameterDecl& decl, const json& value, const std::string
     }
 }
 
-// Walks a (partial) model input whose root sits at `pattern`, checking every leaf.
+// The mistakes of one pass over a study, so that all of them (up to `limit`) are reported at once.
+class Mistakes {
+public:
+    static constexpr std::size_t limit = 20;
+    void add(const InputError& e) {
+        for (const auto& known : errors_)  // one mistake a place (sampled values share theirs)
+            if (known.pointer() == e.pointer()) return;
+        if (errors_.size() < limit) errors_.push_back(e);
+        else ++dropped_;
+    }
+    // Runs `check`, keeping its InputError instead of letting it end the pass.
+    template <class Check>
+    void collect(Check&& check) {
+        try {
+            check();
+        } catch (const InputError& e) {
+            add(e);
+        }
+    }
+    // The first mistake, carrying the others, in the file each sits in.
+    [[noreturn]] void raise(const Study& study) const {
+        std::vector<std::string> others;
+        for (std::size_t i = 1; i < errors_.size(); ++i) {
+            auto [where, pointer] = study.locate(errors_[i].pointer());
+            others.push_back(FileInputError(where.string(), pointer, errors_[i].message()).what());
+        }
+        if (dropped_) others.push_back(std::to_string(dropped_) + " more mistakes not shown (the first " + std::to_string(limit) + " are)");
+        auto [where, pointer] = study.locate(errors_.front().pointer());
+        throw FileInputError(where.string(), pointer, errors_.front().message()).with_also(std::move(others));
+    }
+    bool empty() const { return errors_.empty(); }
+
+private:
+    std::vector<InputError> errors_;
+    std::size_t dropped_ = 0;
+};
+
+// Walks a (partial) model input whose root sits at `pattern`, checking every leaf; a bad leaf is
+// noted in `mistakes` and the walk goes on.
 void walk(const Declarations& decls, const json& node, const std::string& pattern, const std::string& display,
-          const std::string& pointer, UsualRangeNotes* notes) {
+          const std::string& pointer, UsualRangeNotes* notes, Mistakes& mistakes) {
     if (!pattern.empty()) {
         if (const auto* decl = decls.exact(pattern)) {
-            if (!node.is_null()) check_value(*decl, node, pointer, notes);
+            if (!node.is_null()) mistakes.collect([&] { check_value(*decl, node, pointer, notes); });
             if (Declarations::is_container(*decl) && !decls.has_children(pattern)) return;
         } else if (!decls.has_children(pattern)) {
             if (decls.open_ancestor(pattern)) return;
-            throw InputError(pointer, decls.unknown_message(display, pattern));
+            return mistakes.add(InputError(pointer, decls.unknown_message(display, pattern)));
         }
     }
     if (node.is_object()) {
         for (const auto& [key, value] : node.items()) {
             const std::string sep = pattern.empty() ? "" : ".";
-            walk(decls, value, pattern + sep + key, display + sep + key, pointer + "/" + escape_pointer_token(key), notes);
+            walk(decls, value, pattern + sep + key, display + sep + key, pointer + "/" + escape_pointer_token(key), notes, mistakes);
         }
     } else if (node.is_array()) {
         for (std::size_t i = 0; i < node.size(); ++i) {
-            walk(decls, node[i], pattern + "[]", display + "[" + std::to_string(i) + "]", pointer + "/" + std::to_string(i), notes);
+            walk(decls, node[i], pattern + "[]", display + "[" + std::to_string(i) + "]", pointer + "/" + std::to_string(i), notes,
+                 mistakes);
         }
     }
 }
@@ -278,12 +317,12 @@ void check_limits(const Study& study, const Model& model, const RunPlan& plan, c
 }
 
 // Every value the study writes (its base, each case, each axis value) against the declarations.
-void check_declared(const Declarations& decls, const Study& study, UsualRangeNotes& notes) {
-    walk(decls, study.base, "", "", "/base", &notes);
+void check_declared(const Declarations& decls, const Study& study, UsualRangeNotes& notes, Mistakes& mistakes) {
+    walk(decls, study.base, "", "", "/base", &notes, mistakes);
     for (const auto& axis : study.axes) {
         if (axis.kind == Axis::Kind::cases) {
             for (std::size_t k = 0; k < axis.cases.size(); ++k) {
-                walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k), &notes);
+                walk(decls, axis.cases[k], "", "", axis.pointer + "/cases/" + std::to_string(k), &notes, mistakes);
             }
             continue;
         }
@@ -295,12 +334,15 @@ void check_declared(const Declarations& decls, const Study& study, UsualRangeNot
                                       : axis.kind == Axis::Kind::sample
                                           ? axis.pointer + "/sample/params/" + escape_pointer_token(param.path.text())
                                           : axis.pointer + "/param";
-            if (!known) throw InputError(where, decls.unknown_message(param.path.text(), pattern));
+            if (!known) {
+                mistakes.add(InputError(where, decls.unknown_message(param.path.text(), pattern)));
+                continue;
+            }
             const std::string values_at = axis.kind == Axis::Kind::zip ? where : axis.pointer + "/values";
             for (std::size_t k = 0; k < param.values.size(); ++k) {
                 // a sampled value has no place of its own in the file: point at its [low, high]
                 walk(decls, param.values[k], pattern, param.path.text(),
-                     axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k), &notes);
+                     axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k), &notes, mistakes);
             }
         }
     }
@@ -364,7 +406,9 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
         RunPlan plan(study.base, study.axes);
         check_limits(study, model, plan, options);
         UsualRangeNotes notes;
-        check_declared(decls, study, notes);
+        Mistakes mistakes;
+        check_declared(decls, study, notes, mistakes);
+        if (!mistakes.empty()) mistakes.raise(study);  // the model's rules assume declared types
         check_with_model(study, model, plan, options);
         if (options.warnings) {
             for (const auto& [pointer, text] : notes.messages()) {

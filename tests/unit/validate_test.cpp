@@ -124,3 +124,20 @@ TEST(Validate, UsualRangeWarnsOncePerParameter) {
     EXPECT_EQ(warnings[0].message, "value 1.95 of \"angle_deg\" is outside the usual range 90 to 270 deg: degrees, not radians "
                                    "(and 2 more values)");
 }
+
+TEST(Validate, ReportsEveryMistakeUpToTwenty) {
+    const auto model = sweep::testing::make_oscillator_model();
+    std::string values;
+    for (int k = 0; k < 25; ++k) values += (k ? ", " : "") + std::to_string(2 + k);  // 25 damping ratios above 0.99
+    const auto s = sweep::parse_study(R"({"model": "oscillator", "axes": [{"param": "damping_ratio", "values": [)" + values + "]}]}",
+                                      "s.json");
+    try {
+        sweep::validate_study(s, *model);
+        FAIL() << "no error";
+    } catch (const sweep::FileInputError& e) {
+        EXPECT_STREQ(e.what(), "s.json: /axes/0/values/0: value 2 out of range for \"damping_ratio\" (expected a number in [0, 0.99])");
+        ASSERT_EQ(e.also().size(), 20u);
+        EXPECT_EQ(e.also()[18], "s.json: /axes/0/values/19: value 21 out of range for \"damping_ratio\" (expected a number in [0, 0.99])");
+        EXPECT_EQ(e.also()[19], "5 more mistakes not shown (the first 20 are)");
+    }
+}

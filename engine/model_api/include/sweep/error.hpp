@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sweep {
 
@@ -53,11 +54,19 @@ public:
     const std::string& file() const noexcept { return file_; }
     const std::string& pointer() const noexcept { return pointer_; }
     const std::string& message() const noexcept { return message_; }
+    // Further mistakes found in the same pass ("FILE: /pointer: message" each), reported with
+    // this one so a user fixes them at once; what() is the first alone.
+    const std::vector<std::string>& also() const noexcept { return also_; }
+    FileInputError& with_also(std::vector<std::string> more) {
+        also_ = std::move(more);
+        return *this;
+    }
 
 private:
     std::string file_;
     std::string pointer_;
     std::string message_;
+    std::vector<std::string> also_;
 };
 
 // Failure writing or reading a results file; names the file and the HDF5 object (exit 2: a full
