@@ -1,12 +1,17 @@
 #!/usr/bin/python3
 """Plot a sweep results file (HDF5) as PNG; `sweep plot` runs this script.
 
-    plot.py OUT.h5 [--kind nrmm|impact|dlc|series] [-o DIR] [--run-id N] [--series NAME]
+    plot.py OUT.h5 [--kind nrmm|impact|dlc|series] [-o DIR] [--run-id N[,N...]] [--series NAME]
+    plot.py OUT.h5 --x PARAM --y OUTPUT [--hue PARAM] [--col PARAM] [-o DIR]
+    common: [--format png|pdf|svg] [--title TEXT]
 
   nrmm    obstacle: heat maps of CLRMIN and FOOMAX over height x approach angle, one panel per width
   impact  train: peak impacted-coupler force vs impact speed, one line per consist (x impacted end)
   dlc     dymol: dynamic load coefficient vs speed, one line per crossing geometry
-  series  any model: the /series history NAME of one run, against the model's time or distance
+  series  any model: the /series history NAME of one or several runs (overlaid), against the
+          model's time or distance; several values a step (cars, couplers) are separate lines
+  --x/--y any study: an output against a parameter, a line per --hue value (and per value of every
+          other swept parameter: never averaged), a panel per --col value
 
 Without --kind the kind follows the file's model. PNGs go to DIR (default: next to the results
 file); the paths written are printed, one a line. Bad input: `sweep: ...` on stderr, exit 2.
@@ -22,6 +27,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_xy  # noqa: E402
 import sweep_results  # noqa: E402
 
 KINDS = {"nrmm": "obstacle", "impact": "train", "dlc": "dymol", "series": None}
@@ -29,6 +35,8 @@ DEFAULT_KIND = {model: kind for kind, model in KINDS.items() if model}
 # The model's own abscissa for a history, in order of preference (time first, then distance).
 X_SERIES = ["time_s", "print_time_s", "distance_in", "cg_x_in"]
 DPI = 110
+FORMATS = ("png", "pdf", "svg")
+FORMAT = "png"  # set from --format
 
 
 matplotlib = plt = None  # imported by use_matplotlib() once the input is known good: it takes a second
@@ -73,6 +81,8 @@ def pretty(column, unit=""):
 def number(value):
     if isinstance(value, (float, np.floating)):
         return f"{value:g}"
+    if isinstance(value, str) and value[:1] in ("[", "{"):  # a list- or object-valued axis: a short digest
+        return plot_xy.short_value(value)
     return {"true": "yes", "false": "no"}.get(value, str(value))
 
 
@@ -90,10 +100,14 @@ def failed_note(df):
 
 
 def save(fig, out_dir, name, description):
-    """Writes the PNG; `description` (what, from which file, failures) goes into its tEXt chunk."""
-    path = os.path.join(out_dir, name)
-    fig.savefig(path, dpi=DPI, metadata={"Title": os.path.splitext(name)[0], "Description": description,
-                                         "Software": "sweep scripts/plot.py"})
+    """Writes the figure in FORMAT; `description` (what, from which file, failures) goes into its
+    metadata (PNG tEXt, SVG <desc>, PDF Subject)."""
+    stem = name[:-4] if name.endswith(".png") else name
+    path = os.path.join(out_dir, f"{stem}.{FORMAT}")
+    metadata = {"png": {"Title": stem, "Description": description, "Software": "sweep scripts/plot.py"},
+                "svg": {"Title": stem, "Description": description, "Creator": "sweep scripts/plot.py"},
+                "pdf": {"Title": stem, "Subject": description, "Creator": "sweep scripts/plot.py"}}[FORMAT]
+    fig.savefig(path, dpi=DPI, metadata=metadata)
     plt.close(fig)
     print(path)
     return path
@@ -327,7 +341,8 @@ def plot_impact(df, path, out_dir, stem):
             label.append(text)
         ax.plot(xs, ys, "-", marker=markers[n % len(markers)], markersize=4, color=f"C{n % 10}", label="\n".join(label))
     ax.set_xlabel(with_unit("impact speed", unit_of(df, speed)))
-    ax.set_ylabel(with_unit("peak buff (compressive) force at the impacted coupler", unit_of(df, force)))
+    # the model stores buff (compressive) forces as negative numbers; the plot shows their magnitude
+    ax.set_ylabel(with_unit("|peak buff force| at the impacted coupler (stored < 0: compression)", unit_of(df, force)))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="upper left", title_fontsize=8,
               title=f"{failed_note(df)}; curves within 0.1 % of the force range drawn once")
@@ -413,15 +428,18 @@ def series_attr(path, name, key):
     return ""
 
 
-def plot_series(df, path, out_dir, stem, name, run_id):
+def plot_series(df, path, out_dir, stem, name, run_ids):
     stored = series_names(path)
     if not name:
         raise PlotError(f"{path}: --kind series needs --series NAME (stored: {', '.join(stored) or 'none; run with outputs.series = true'})")
-    if run_id is None:
+    if not run_ids:
         ok = df[df["status"] == 0]
         if ok.empty:
-            raise PlotError(f"{path}: no ok run to plot (every run failed; see sweep info --failures)")
-        run_id = int(ok["run_id"].iloc[0])
+            raise PlotError(f"{path}: no ok run to plot ({failed_note(df)}; see sweep info --failures)")
+        run_ids = [int(ok["run_id"].iloc[0])]
+    if len(run_ids) > 1:
+        return [plot_several_series(df, path, out_dir, stem, name, run_ids)]
+    run_id = run_ids[0]
     try:
         y = np.asarray(sweep_results.series(path, name, run_id), dtype=float)
     except KeyError as e:
@@ -455,6 +473,55 @@ def plot_series(df, path, out_dir, stem, name, run_id):
     return [save(fig, out_dir, f"{stem}-{name}-run{run_id}.png", f"series {name} of run {run_id} of {path}")]
 
 
+def history(df, path, name, run_id, stored):
+    """(x name, x, y reshaped to steps x values-a-step) of one clean run."""
+    try:
+        y = np.asarray(sweep_results.series(path, name, run_id), dtype=float)
+    except KeyError as e:
+        raise PlotError(e.args[0]) from None
+    row = df[df["run_id"] == run_id].iloc[0]
+    if row["status"] != 0:
+        raise PlotError(f"{path}: run {run_id} is {STATUS_NAMES.get(int(row['status']), 'failed')} ({row.get('failure', '')}); "
+                        "leave it out of --run-id")
+    x_name = next((s for s in X_SERIES if s in stored and s != name), None)
+    x = np.asarray(sweep_results.series(path, x_name, run_id), dtype=float) if x_name else np.array([])
+    per_step = y.size // x.size if x.size and y.size % x.size == 0 else 0
+    if not per_step:
+        x_name, x, per_step = None, np.arange(y.size, dtype=float), 1
+    return x_name, x, y.reshape(x.size, per_step), row
+
+
+def plot_several_series(df, path, out_dir, stem, name, run_ids):
+    """Several runs' histories overlaid: a colour a run, a line style a value of the step."""
+    stored = series_names(path)
+    use_matplotlib()
+    fig, ax = plt.subplots(figsize=(9, 5), constrained_layout=True)
+    params = parameters(df)
+    cases = {c: case_labels(df, c) for c in params if case_labels(df, c)}
+    styles = ["-", "--", ":", "-."]
+    x_name = None
+    for n, run_id in enumerate(run_ids):
+        if not (df["run_id"] == run_id).any():
+            raise PlotError(f"{path}: no run_id {run_id} in this file")
+        x_name, x, y, row = history(df, path, name, run_id, stored)
+        where = group_text(df, params, [row[c] for c in params], cases)
+        for k in range(y.shape[1]):
+            label = f"run {run_id}" + (f" ({where})" if where else "") + (f", i = {k + 1}" if y.shape[1] > 1 else "")
+            ax.plot(x, y[:, k], styles[k % len(styles)], color=plot_xy.PALETTE[n % len(plot_xy.PALETTE)], linewidth=1.2, label=label)
+    ax.legend(fontsize=7, ncol=1 if len(ax.get_lines()) <= 10 else 2)
+    ax.set_xlabel(with_unit(x_name, series_attr(path, x_name, "units")) if x_name else "sample index")
+    ax.set_ylabel(with_unit(series_attr(path, name, "description") or name, series_attr(path, name, "units")))
+    ax.grid(True, alpha=0.3)
+    ax.set_title(f"{df.attrs['study'].get('name', stem)}: {name}, runs {', '.join(map(str, run_ids))}", fontsize=10)
+    return save(fig, out_dir, f"{stem}-{name}-runs{'-'.join(map(str, run_ids))}.png",
+                f"series {name} of runs {', '.join(map(str, run_ids))} of {path}")
+
+
+def require_clean_runs(df, path):
+    if not (df["status"] == 0).any():
+        raise PlotError(f"{path}: no clean run to plot ({failed_note(df)}; see sweep info --failures)")
+
+
 # ---- command line --------------------------------------------------------------------------------
 
 class Parser(argparse.ArgumentParser):
@@ -467,13 +534,35 @@ def main(argv):
     parser.add_argument("results")
     parser.add_argument("--kind")
     parser.add_argument("-o", "--output-dir")
-    parser.add_argument("--run-id", type=int)
+    parser.add_argument("--run-id")
     parser.add_argument("--series")
+    parser.add_argument("--x")
+    parser.add_argument("--y")
+    parser.add_argument("--hue")
+    parser.add_argument("--col")
+    parser.add_argument("--format", default="png")
+    parser.add_argument("--title")
     args = parser.parse_args(argv)
+    global FORMAT
+    if args.format not in FORMATS:
+        raise PlotError(f"--format: unknown format \"{args.format}\" (expected png, pdf or svg)")
+    FORMAT = args.format
+    try:
+        run_ids = [int(r) for r in args.run_id.split(",")] if args.run_id else []
+    except ValueError:
+        raise PlotError(f"--run-id: expected run ids separated by commas, got \"{args.run_id}\"") from None
+    if (args.x is None) != (args.y is None):
+        raise PlotError("--x and --y go together: --x PARAM --y OUTPUT")
+    if args.x is not None and args.kind is not None:
+        raise PlotError("--x/--y draw their own plot: leave out --kind")
+    if args.x is None and (args.hue or args.col):
+        raise PlotError("--hue and --col need --x PARAM --y OUTPUT")
     if args.kind is not None and args.kind not in KINDS:
         raise PlotError(f"--kind: unknown plot kind \"{args.kind}\" (expected nrmm, impact, dlc or series)")
     df = open_results(args.results)
     model = df.attrs["model"]
+    if args.x is not None:
+        return plot_any(df, args)
     kind = args.kind or DEFAULT_KIND.get(model)
     if kind is None:
         raise PlotError(f"{args.results}: no default plot for model {model} (use --kind series --series NAME)")
@@ -485,6 +574,8 @@ def main(argv):
     except OSError as e:
         raise PlotError(f"{out_dir}: cannot create the output folder ({e.strerror})") from None
     stem = os.path.splitext(os.path.basename(args.results))[0]
+    if kind != "series":
+        require_clean_runs(df, args.results)
     if kind == "nrmm":
         plot_nrmm(df, args.results, out_dir, stem)
     elif kind == "impact":
@@ -492,7 +583,24 @@ def main(argv):
     elif kind == "dlc":
         plot_dlc(df, args.results, out_dir, stem)
     else:
-        plot_series(df, args.results, out_dir, stem, args.series, args.run_id)
+        plot_series(df, args.results, out_dir, stem, args.series, run_ids)
+    return 0
+
+
+def output_dir(args):
+    out_dir = args.output_dir or os.path.dirname(os.path.abspath(args.results))
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        raise PlotError(f"{out_dir}: cannot create the output folder ({e.strerror})") from None
+    return out_dir
+
+
+def plot_any(df, args):
+    use_matplotlib()
+    helpers = (plt, save, parameters, case_labels, pretty, with_unit, unit_of, failed_note, PlotError)
+    stem = os.path.splitext(os.path.basename(args.results))[0]
+    plot_xy.plot_xy(df, args.results, output_dir(args), stem, args, helpers)
     return 0
 
 

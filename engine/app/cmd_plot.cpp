@@ -1,5 +1,6 @@
-// sweep plot OUT.h5 [--kind nrmm|impact|dlc|series] [-o DIR] [--run-id N] [--series NAME]:
-// renders PNG plots with scripts/plot.py under Debian's python3 (matplotlib, h5py). plot.py owns the
+// sweep plot OUT.h5 [--kind nrmm|impact|dlc|series | --x PARAM --y OUTPUT [--hue P] [--col P]]
+// [-o DIR] [--run-id N[,N...]] [--series NAME] [--format png|pdf|svg] [--title TEXT]:
+// renders plots with scripts/plot.py under Debian's python3 (matplotlib, h5py). plot.py owns the
 // checks of the results file and the kind, so `plot.py` run by hand says the same as `sweep plot`.
 #include <sys/wait.h>
 #include <unistd.h>
@@ -8,7 +9,6 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 #include <vector>
 
 #include "cli.hpp"
@@ -49,18 +49,23 @@ int run_child(const std::vector<std::string>& args) {
 
 void setup_plot(CLI::App& app, Context& context) {
     struct Args {
-        std::string results, kind, output_dir, series;
-        std::optional<long long> run_id;  // plot.py says when the file has no such run
+        std::string results, kind, output_dir, series, run_ids, x, y, hue, col, format, title;
     };
     auto args = std::make_shared<Args>();
-    auto* cmd = app.add_subcommand("plot", "plot a results file as PNG (scripts/plot.py, Debian matplotlib)");
+    auto* cmd = app.add_subcommand("plot", "plot a results file as PNG, PDF or SVG (scripts/plot.py, Debian matplotlib)");
     cmd->add_option("results", args->results, "the results file (OUT.h5)")->required();
     cmd->add_option("--kind", args->kind,
                     "nrmm (obstacle table heat maps), impact (train coupler force vs speed), dlc (DYMOL load "
                     "coefficient vs speed) or series (one run's history); default: from the file's model");
     cmd->add_option("-o,--output-dir", args->output_dir, "folder for the PNG files (default: next to the results file)");
-    cmd->add_option("--run-id", args->run_id, "run whose history --kind series plots (default: the first ok run)");
+    cmd->add_option("--run-id", args->run_ids, "run(s) whose history --kind series plots, e.g. 3 or 3,8,12 overlaid (default: the first ok run)");
     cmd->add_option("--series", args->series, "the /series name --kind series plots");
+    cmd->add_option("--x", args->x, "any study: the parameter on the x axis (with --y)");
+    cmd->add_option("--y", args->y, "any study: the output on the y axis (with --x)");
+    cmd->add_option("--hue", args->hue, "with --x/--y: a line per value of this parameter");
+    cmd->add_option("--col", args->col, "with --x/--y: a panel per value of this parameter");
+    cmd->add_option("--format", args->format, "png (default), pdf or svg");
+    cmd->add_option("--title", args->title, "the figure's title (default: the study's name and what is plotted)");
     cmd->callback([args, &context] {
         if (access(python, X_OK) != 0) {
             throw FileInputError(python, "", "not found (sweep plot needs Debian's python3 with python3-matplotlib and python3-h5py)");
@@ -72,8 +77,18 @@ void setup_plot(CLI::App& app, Context& context) {
         std::vector<std::string> argv{python, script.string(), args->results};
         if (!args->kind.empty()) argv.insert(argv.end(), {"--kind", args->kind});
         if (!args->output_dir.empty()) argv.insert(argv.end(), {"-o", args->output_dir});
-        if (args->run_id) argv.insert(argv.end(), {"--run-id", std::to_string(*args->run_id)});
-        if (!args->series.empty()) argv.insert(argv.end(), {"--series", args->series});
+        // "--opt=value": a value starting with '-' stays a value for plot.py's argparse
+        auto pass = [&argv](const char* flag, const std::string& value) {
+            if (!value.empty()) argv.push_back(std::string(flag) + "=" + value);
+        };
+        pass("--run-id", args->run_ids);
+        pass("--series", args->series);
+        pass("--x", args->x);
+        pass("--y", args->y);
+        pass("--hue", args->hue);
+        pass("--col", args->col);
+        pass("--format", args->format);
+        pass("--title", args->title);
         context.exit_code = run_child(argv);
     });
 }
