@@ -8,13 +8,17 @@
     df.attrs["units"]["clrmin_in"]                             # -> "in"
     x = sweep_results.series("out.h5", "coupler_force_kips", run_id=3)
 
-Uses Debian's /usr/bin/python3 with python3-h5py and python3-pandas.
+Uses Debian's /usr/bin/python3 with python3-h5py and python3-pandas. Installed with sweep
+(`cmake --install build --prefix P`) it is P/share/sweep/python/sweep_results.py: put that folder on
+PYTHONPATH (`sweep --version` prints it).
 """
 import json
 
 import h5py
 import numpy as np
 import pandas as pd
+
+__version__ = "0.1.0"  # sweep's version (CMakeLists.txt project()); tests/cli/test_install.py keeps them equal
 
 
 # /runs/status codes. flagged: the run completed and its numbers are stored as the original program

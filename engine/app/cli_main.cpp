@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "data_dir.hpp"
 #include "did_you_mean.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
@@ -91,6 +92,7 @@ std::string version_text() {
     text += "; " + std::string(build::build_type()) + " build, " + build::compiler() + ")\n";
     text += std::string("Eigen ") + build::eigen_version() + ", oneTBB " + build::tbb_version() + ", HDF5 " +
             build::hdf5_version() + ", nlohmann-json " + build::nlohmann_json_version() + ", CLI11 " + build::cli11_version();
+    text += "\nPython scripts and module (plot.py, sweep_results.py): " + python_dir().string();
     return text;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "data_dir.hpp"
 #include "sweep/error.hpp"
 
 namespace sweep::cli {
@@ -19,7 +20,7 @@ namespace {
 
 constexpr const char* python = "/usr/bin/python3";
 
-std::filesystem::path plot_script() { return std::filesystem::path(SWEEP_SOURCE_DIR) / "scripts" / "plot.py"; }
+std::filesystem::path plot_script() { return python_dir() / "plot.py"; }
 
 // fork/exec (no shell: file names pass through untouched); the child's exit code, or 2 if it died.
 int run_child(const std::vector<std::string>& args) {
@@ -72,7 +73,7 @@ void setup_plot(CLI::App& app, Context& context) {
         }
         const auto script = plot_script();
         if (!std::filesystem::is_regular_file(script)) {
-            throw FileInputError(script.string(), "", "not found (sweep plot runs scripts/plot.py from the source tree it was built from)");
+            throw FileInputError(script.string(), "", "not found (sweep plot runs plot.py from PREFIX/share/sweep/python beside an installed sweep, else from the source tree it was built from)");
         }
         std::vector<std::string> argv{python, script.string(), args->results};
         if (!args->kind.empty()) argv.insert(argv.end(), {"--kind", args->kind});
