@@ -65,6 +65,11 @@ Vehicle preprocess(const VehicleInput& in, const PreprocessOptions& options) {
     v.load_lb[1] = in.supports[1].load_lb;
     v.payload1_lb = in.payload.weight_lb;
 
+    // The datum: every height of the vehicle file is above the ground, vehicle empty and at rest
+    // (seed OCR lines 543-548, Sec. II.B.1; Table III.A.1 cards 3, 13, 14, 17, 20 at lines 1438,
+    // 1384-1390, 1398, 1478-1481; Appendix B labels "VEH. CG ABOVE GROUND", "LOAD CG WRT GROUND",
+    // lines 5038-5039). The listing subtracts REFHT1 from each (lines 1883-1899). Other datums were
+    // tried on the published rows and are not supported: README.md "The vehicle-file datum".
     // Sec. 3.2: prime-mover CG with payload (CGFZ negative = downward).
     const double empty1 = -v.load_lb[0] - v.load_lb[1];  // CGFZ1
     const double cgx1 = -(v.load_lb[0] * v.x_in[0] + v.load_lb[1] * v.x_in[1]) / empty1;
