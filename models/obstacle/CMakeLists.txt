@@ -24,10 +24,8 @@ set_source_files_properties(src/obgeom.cpp src/wheel.cpp src/clear.cpp src/force
                             src/initial_position.cpp src/crossing.cpp
                             PROPERTIES COMPILE_OPTIONS "-fno-math-errno;$<$<CXX_COMPILER_ID:GNU>:-fno-tree-loop-distribute-patterns>")
 
-# The NRMM table text writer, `sweep interp` and the obs78b-terrain importer live in table/ (another
-# engineer's library target sweep_obstacle_table); hook them in when present.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/table/CMakeLists.txt)
-  add_subdirectory(table)
-  target_link_libraries(sweep_model_obstacle PUBLIC sweep_obstacle_table)
-  target_compile_definitions(sweep_model_obstacle PRIVATE SWEEP_HAVE_OBSTACLE_TABLE=1)
-endif()
+# The NRMM table text writer, `sweep interp` and the obs78b-terrain importer (library
+# sweep_obstacle_table, table/README.md); the model appends them to its commands() and importers().
+add_subdirectory(table)
+target_link_libraries(sweep_model_obstacle PUBLIC sweep_obstacle_table)
+target_compile_definitions(sweep_model_obstacle PRIVATE SWEEP_HAVE_OBSTACLE_TABLE=1)

@@ -30,7 +30,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 
 #include "models/obstacle/eqsol.hpp"
-#include "models/obstacle/small_hybrid.hpp"
+#include "models/obstacle/detail/small_hybrid.hpp"
 #include "obstacle_systems.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// CLEAR [L2914-3149] (ALGORITHM.md Sec. 7). Both profiles are polylines, so the extremes of the
+// CLEAR [L2914-3149]. Both profiles are polylines, so the extremes of the
 // vertical gap are at breakpoints of one or the other: (a) the vehicle above each obstacle
 // breakpoint, (b) the obstacle below each vehicle breakpoint, (c) the hitch.
 #include <array>

@@ -1,4 +1,4 @@
-// FORCES, CALFUN, NFORCE [L3151-3567] (ALGORITHM.md Sec. 8).
+// FORCES, CALFUN, NFORCE [L3151-3567].
 #include <array>
 #include <bit>
 #include <cmath>
@@ -118,6 +118,84 @@ ForceSetup force_setup(const Vehicle& v, const State& s, const std::array<double
     return f;
 }
 
+namespace {
+
+// NFORCE, SINGLE (U10: also the spridler substitute): one wheel, its force and moment.
+SupportForce single_wheel(const ForceSetup& f, int i, PerWheel<double>& fn, PerWheel<double>& ctf) {
+    const double rr = f.vehicle->radius_in[i];  // RR: rolling radius = EFFRAD
+    ctf[i][1] = 0.0;
+    double ctr = ctf[i][0] - f.rolling_resistance[i];
+    if (fn[i][0] <= 0.0) ctr = 0.0;  // no traction or resistance on a lifting wheel
+    const double sa = f.sin_slope[i][0], ca = f.cos_slope[i][0];
+    SupportForce p;
+    p.px = fn[i][0] * (ctr * ca - sa);
+    p.pz = fn[i][0] * (ca + ctr * sa);
+    p.pm = fn[i][0] * rr * ctf[i][0];  // tractive force shifted to the wheel centre
+    return p;
+}
+
+// GAMMA = atan(CTF - CRR) and its cosine (the bogie branches only)
+void wheel_angles(double ctf, double crr, double& gamma, double& cosg) {
+    gamma = std::atan(ctf - crr);
+    cosg = std::cos(gamma);
+}
+
+// NFORCE, BOGIE2: the same beam-normal force on both wheels.
+SupportForce bogie_on_both(const ForceSetup& f, int i, PerWheel<double>& fn, const PerWheel<double>& ctf) {
+    const double rr = f.vehicle->radius_in[i];
+    const double crr = f.rolling_resistance[i];
+    const double sb = f.sin_beam[i], cb = f.cos_beam[i];
+    std::array<double, 2> gamma{}, cosg{};
+    wheel_angles(ctf[i][0], crr, gamma[0], cosg[0]);
+    if (same_bits(ctf[i][1], ctf[i][0])) {  // the same atan argument: the same bits
+        gamma[1] = gamma[0];
+        cosg[1] = cosg[0];
+    } else {
+        wheel_angles(ctf[i][1], crr, gamma[1], cosg[1]);
+    }
+    std::array<double, 2> delta{};
+    for (int j = 0; j < 2; ++j) delta[j] = gamma[j] + f.beam_to_horizontal[i] - f.slope[i][j];
+    const double force1 = fn[i][0] / cosg[0];
+    const double bn = force1 * std::cos(delta[0]);
+    const double bt1 = force1 * std::sin(delta[0]);
+    const double force2 = bn / std::cos(delta[1]);
+    fn[i][1] = force2 * cosg[1];
+    const double bt2 = force2 * std::sin(delta[1]);
+    const double btt = bt1 + bt2;
+    SupportForce p;
+    p.px = -2.0 * bn * sb + btt * cb;
+    p.pz = 2.0 * bn * cb + btt * sb;
+    p.pm = ctf[i][0] * fn[i][0] * rr + ctf[i][1] * fn[i][1] * rr;
+    return p;
+}
+
+// NFORCE, BOGIE1: wheel j only (the unknown FN(I,1) is that wheel's load).
+SupportForce bogie_on_one(const ForceSetup& f, int i, PerWheel<double>& fn, PerWheel<double>& ctf) {
+    const double rr = f.vehicle->radius_in[i];
+    const double sb = f.sin_beam[i], cb = f.cos_beam[i];
+    const int j = f.nw[i] == BogieState::front_only ? 0 : 1;
+    const int k = 1 - j;
+    double bw = 0.5 * f.vehicle->bogie_width_in[i];
+    const double load = fn[i][0];
+    fn[i][j] = load;
+    fn[i][k] = 0.0;
+    ctf[i][k] = 0.0;
+    if (j == 0) bw = -bw;
+    double gamma = 0.0, cosg = 0.0;
+    wheel_angles(ctf[i][j], f.rolling_resistance[i], gamma, cosg);
+    const double delta = gamma + f.beam_to_horizontal[i] - f.slope[i][j];
+    const double force = load <= 0.0 ? load : load / cosg;
+    const double bn = force * std::cos(delta);
+    const double bt = force * std::sin(delta);
+    SupportForce p;
+    p.px = -bn * sb + bt * cb;
+    p.pz = bn * cb + bt * sb;
+    p.pm = ctf[i][j] * load * rr - bn * bw;  // D7/U10: +BN*b/2 for the front wheel
+    return p;
+}
+
+}  // namespace
+
 std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& xn, WheelForces* out) {
     const Vehicle& v = *f.vehicle;
     // CALFUN
@@ -135,62 +213,10 @@ std::array<double, 6> force_residuals(const ForceSetup& f, const ForceUnknowns& 
     // NFORCE
     std::array<SupportForce, 3> p{};
     for (int i = 0; i < v.support_count; ++i) {
-        const double rr = v.radius_in[i];  // RR: rolling radius = EFFRAD
-        const double crr = f.rolling_resistance[i];
-        const double sb = f.sin_beam[i], cb = f.cos_beam[i];
         const BogieState nw = f.nw[i];
-        // GAMMA = atan(CTF - CRR) and its cosine, needed by the bogie branches only
-        std::array<double, 2> gamma{}, cosg{};
-        auto wheel_angles = [&](int j) {
-            gamma[j] = std::atan(ctf[i][j] - crr);
-            cosg[j] = std::cos(gamma[j]);
-        };
-        if (!v.bogie[i] || nw == BogieState::spridler) {  // SINGLE (U10: also the spridler substitute)
-            ctf[i][1] = 0.0;
-            double ctr = ctf[i][0] - crr;
-            if (fn[i][0] <= 0.0) ctr = 0.0;  // no traction or resistance on a lifting wheel
-            const double sa = f.sin_slope[i][0], ca = f.cos_slope[i][0];
-            p[i].px = fn[i][0] * (ctr * ca - sa);
-            p[i].pz = fn[i][0] * (ca + ctr * sa);
-            p[i].pm = fn[i][0] * rr * ctf[i][0];  // tractive force shifted to the wheel centre
-        } else if (nw == BogieState::both) {  // BOGIE2: same beam-normal force on both wheels
-            wheel_angles(0);
-            if (same_bits(ctf[i][1], ctf[i][0])) {  // the same atan argument: the same bits
-                gamma[1] = gamma[0];
-                cosg[1] = cosg[0];
-            } else {
-                wheel_angles(1);
-            }
-            std::array<double, 2> delta{};
-            for (int j = 0; j < 2; ++j) delta[j] = gamma[j] + f.beam_to_horizontal[i] - f.slope[i][j];
-            const double force1 = fn[i][0] / cosg[0];
-            const double bn = force1 * std::cos(delta[0]);
-            const double bt1 = force1 * std::sin(delta[0]);
-            const double force2 = bn / std::cos(delta[1]);
-            fn[i][1] = force2 * cosg[1];
-            const double bt2 = force2 * std::sin(delta[1]);
-            const double btt = bt1 + bt2;
-            p[i].px = -2.0 * bn * sb + btt * cb;
-            p[i].pz = 2.0 * bn * cb + btt * sb;
-            p[i].pm = ctf[i][0] * fn[i][0] * rr + ctf[i][1] * fn[i][1] * rr;
-        } else {  // BOGIE1: wheel j only (the unknown FN(I,1) is that wheel's load)
-            const int j = nw == BogieState::front_only ? 0 : 1;
-            const int k = 1 - j;
-            double bw = 0.5 * v.bogie_width_in[i];
-            const double load = fn[i][0];
-            fn[i][j] = load;
-            fn[i][k] = 0.0;
-            ctf[i][k] = 0.0;
-            if (j == 0) bw = -bw;
-            wheel_angles(j);
-            const double delta = gamma[j] + f.beam_to_horizontal[i] - f.slope[i][j];
-            const double force = load <= 0.0 ? load : load / cosg[j];
-            const double bn = force * std::cos(delta);
-            const double bt = force * std::sin(delta);
-            p[i].px = -bn * sb + bt * cb;
-            p[i].pz = bn * cb + bt * sb;
-            p[i].pm = ctf[i][j] * load * rr - bn * bw;  // D7/U10: +BN*b/2 for the front wheel
-        }
+        if (!v.bogie[i] || nw == BogieState::spridler) p[i] = single_wheel(f, i, fn, ctf);
+        else if (nw == BogieState::both) p[i] = bogie_on_both(f, i, fn, ctf);
+        else p[i] = bogie_on_one(f, i, fn, ctf);
     }
     std::array<double, 6> r{};
     r[0] = -fhx;                                   // XX  (+ CGFX(1) = 0)

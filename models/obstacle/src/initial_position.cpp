@@ -1,4 +1,4 @@
-// Initial position [L2221-2387] (ALGORITHM.md Sec. 4.4): the front wheel 0.1 in before hub point 2
+// Initial position [L2221-2387]: the front wheel 0.1 in before hub point 2
 // on the approach, the rest of the vehicle from the approach slope; tracked vehicles back off until
 // the front spridler clears its profile; the trailer hangs behind on hub profile 3.
 #include <cmath>

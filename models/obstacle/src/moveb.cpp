@@ -1,9 +1,9 @@
-// MOVEB and ELEVAT [L3568-4240] (ALGORITHM.md Sec. 9.1-9.2).
+// MOVEB and ELEVAT [L3568-4240].
 #include <cmath>
 
 #include "models/obstacle/atn2.hpp"
 #include "models/obstacle/moveb.hpp"
-#include "models/obstacle/sincos_memo.hpp"
+#include "models/obstacle/detail/sincos_memo.hpp"
 
 namespace sweep::obstacle {
 namespace {
@@ -81,6 +81,83 @@ struct Elevat {
     }
 };
 
+// One MOVEB solve from the previous CG moved one STEP along the grade; sets the state there.
+void solve_pass(Elevat& el, const Geometry& g, State& s, SmallVector& xl, double pitch_prev, double slope,
+                const EqsolSettings& settings, MovebResult& out) {
+    const int n = el.neql;
+    SmallVector x0 = xl.head(n);
+    const auto travel = el.memo.travel(slope);
+    x0[0] = el.x_prev + g.step_in * travel.cos;  // OCR-FIX: "+" (motion is to +x)
+    x0[1] = el.z_prev + g.step_in * travel.sin;
+    x0[2] = pitch_prev;  // XL(4..) keep the last solved bogie angles
+    auto residual = [&](const SmallVector& x, SmallVector& f) { el(x, f, nullptr); };
+    const EqsolResult r = eqsol(residual, x0, settings);
+    out.calls += r.calls;
+    SmallVector elev(n);
+    el(r.x, elev, &s);  // re-evaluate at the returned point: sets all positions
+    out.ssq = elev.squaredNorm();
+    xl.head(n) = r.x;
+    s.x_cg[0] = r.x[0]; s.z_cg[0] = r.x[1]; s.pitch[0] = r.x[2];
+    int slot = 3;
+    for (int i = 0; i < 2; ++i)
+        if (el.free_bogie(i)) s.beam[i] = r.x[slot++];
+}
+
+// The bogie-limit state machine (one pass per bogie per solve); true: solve again.
+bool bogie_limits(Elevat& el, const Vehicle& v, State& s, SmallVector& xl) {
+    bool again = false;
+    for (int i = 0; i < 2; ++i) {
+        if (!el.free_bogie(i)) continue;
+        if (s.beam[i] >= v.limit_up_rad[i]) el.nw[i] = BogieState::front_only;
+        if (s.beam[i] <= v.limit_down_rad[i]) el.nw[i] = BogieState::rear_only;
+        if (el.nw[i] == BogieState::both) continue;
+        const int j = el.nw[i] == BogieState::front_only ? 0 : 1;
+        el.support[i] = v.to_limit_wheel[i][j];
+        s.beam[i] = j == 0 ? v.limit_up_rad[i] : v.limit_down_rad[i];
+        if (i == 0 && el.neql == 5) xl[3] = xl[4];
+        el.neql -= 1;
+        again = true;
+    }
+    return again;
+}
+
+// Tracked: a spridler below its hub profile replaces its support; true: solve again.
+bool substitute_spridlers(Elevat& el, const Vehicle& v, const Geometry& g, const State& s, SmallVector& xl) {
+    bool again = false;
+    for (int i = 0; i < 2; ++i) {
+        if (el.nw[i] == BogieState::spridler) continue;  // already substituted (listing would loop)
+        const int k = front_spridler + i;
+        const auto to_spridler = el.memo.spridler_direction[i](v.to_support[k].angle + s.pitch[0]);
+        const double xs = s.x_cg[0] + v.to_support[k].r * to_spridler.cos;
+        const double zs = s.z_cg[0] + v.to_support[k].r * to_spridler.sin;
+        if (wheel3(g.hub[k], xs, zs).elevation_in >= -spridler_interference_in) continue;
+        el.support[i] = v.to_support[k];
+        if (el.free_bogie(i)) {
+            if (i == 0 && el.neql == 5) xl[3] = xl[4];
+            el.neql -= 1;
+        }
+        el.nw[i] = BogieState::spridler;
+        again = true;
+    }
+    return again;
+}
+
+// After the last solve: the surface angles under the loaded wheels (WHEEL1 with the IH left by
+// ELEVAT), the hitch, the trailer.
+void finish_position(const Elevat& el, const Vehicle& v, const Geometry& g, State& s, const Options& options) {
+    for (int i = 0; i < 2; ++i) {
+        const HubProfile& hub = el.single_hub(i);
+        if (s.nw[i] != BogieState::rear_only)
+            s.slope[i][0] = wheel1(hub, g, s.element[i][0], s.x_wheel[i][0], s.z_wheel[i][0], options.angle_snap);
+        if (s.nw[i] != BogieState::front_only && v.bogie[i])
+            s.slope[i][1] = wheel1(g.hub[i], g, s.element[i][1], s.x_wheel[i][1], s.z_wheel[i][1], options.angle_snap);
+    }
+    const auto to_hitch = el.memo.hitch(v.cg_to_hitch.angle + s.pitch[0]);
+    s.x_hitch = s.x_cg[0] + v.cg_to_hitch.r * to_hitch.cos;
+    s.z_hitch = s.z_cg[0] + v.cg_to_hitch.r * to_hitch.sin;
+    if (v.unit_count == 2) place_trailer(v, g, s, options);
+}
+
 }  // namespace
 
 MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, const Options& options,
@@ -88,8 +165,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     MovebResult out;
     s.nw_previous = s.nw;
     MovebMemo local;
-    MovebMemo& m = memo ? *memo : local;
-    Elevat el{v, g, options, m};
+    Elevat el{v, g, options, memo ? *memo : local};
     el.step = g.step_in;
     el.euclidean_step = options.tolerance == ToleranceMode::tight || options.refined_step_in > 0.0;
     el.x_prev = s.x_cg[0];
@@ -104,76 +180,15 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
 
     for (;;) {
         if (++out.passes > options.max_state_passes) { out.passes_exhausted = true; break; }
-        const int n = el.neql;
-        SmallVector x0 = xl.head(n);
-        const auto travel = m.travel(slope);
-        x0[0] = el.x_prev + g.step_in * travel.cos;  // OCR-FIX: "+" (motion is to +x)
-        x0[1] = el.z_prev + g.step_in * travel.sin;
-        x0[2] = pitch_prev;  // XL(4..) keep the last solved bogie angles
-        auto residual = [&](const SmallVector& x, SmallVector& f) { el(x, f, nullptr); };
-        const EqsolResult r = eqsol(residual, x0, settings);
-        out.calls += r.calls;
-        SmallVector elev(n);
-        el(r.x, elev, &s);  // re-evaluate at the returned point: sets all positions
-        out.ssq = elev.squaredNorm();
-        xl.head(n) = r.x;
-        s.x_cg[0] = r.x[0]; s.z_cg[0] = r.x[1]; s.pitch[0] = r.x[2];
-        int slot = 3;
-        for (int i = 0; i < 2; ++i)
-            if (el.free_bogie(i)) s.beam[i] = r.x[slot++];
-
-        // bogie-limit state machine (one pass per bogie per solve)
-        bool again = false;
-        for (int i = 0; i < 2; ++i) {
-            if (!el.free_bogie(i)) continue;
-            if (s.beam[i] >= v.limit_up_rad[i]) el.nw[i] = BogieState::front_only;
-            if (s.beam[i] <= v.limit_down_rad[i]) el.nw[i] = BogieState::rear_only;
-            if (el.nw[i] == BogieState::both) continue;
-            const int j = el.nw[i] == BogieState::front_only ? 0 : 1;
-            el.support[i] = v.to_limit_wheel[i][j];
-            s.beam[i] = j == 0 ? v.limit_up_rad[i] : v.limit_down_rad[i];
-            if (i == 0 && el.neql == 5) xl[3] = xl[4];
-            el.neql -= 1;
-            again = true;
-        }
-        if (again) continue;
-        // tracked: a spridler below its hub profile replaces its support
-        if (v.tracked) {
-            for (int i = 0; i < 2; ++i) {
-                if (el.nw[i] == BogieState::spridler) continue;  // already substituted (listing would loop)
-                const int k = front_spridler + i;
-                const auto to_spridler = m.spridler_direction[i](v.to_support[k].angle + s.pitch[0]);
-                const double xs = s.x_cg[0] + v.to_support[k].r * to_spridler.cos;
-                const double zs = s.z_cg[0] + v.to_support[k].r * to_spridler.sin;
-                if (wheel3(g.hub[k], xs, zs).elevation_in >= -spridler_interference_in) continue;
-                el.support[i] = v.to_support[k];
-                if (el.free_bogie(i)) {
-                    if (i == 0 && el.neql == 5) xl[3] = xl[4];
-                    el.neql -= 1;
-                }
-                el.nw[i] = BogieState::spridler;
-                again = true;
-            }
-            if (again) continue;
-        }
+        solve_pass(el, g, s, xl, pitch_prev, slope, settings, out);
+        if (bogie_limits(el, v, s, xl)) continue;
+        if (v.tracked && substitute_spridlers(el, v, g, s, xl)) continue;
         break;
     }
     s.nw[0] = el.nw[0];
     s.nw[1] = el.nw[1];
     out.spridler_substituted = el.nw[0] == BogieState::spridler || el.nw[1] == BogieState::spridler;
-
-    // surface angles under the loaded wheels (WHEEL1 with the IH left by ELEVAT)
-    for (int i = 0; i < 2; ++i) {
-        const HubProfile& hub = el.single_hub(i);
-        if (s.nw[i] != BogieState::rear_only)
-            s.slope[i][0] = wheel1(hub, g, s.element[i][0], s.x_wheel[i][0], s.z_wheel[i][0], options.angle_snap);
-        if (s.nw[i] != BogieState::front_only && v.bogie[i])
-            s.slope[i][1] = wheel1(g.hub[i], g, s.element[i][1], s.x_wheel[i][1], s.z_wheel[i][1], options.angle_snap);
-    }
-    const auto to_hitch = m.hitch(v.cg_to_hitch.angle + s.pitch[0]);
-    s.x_hitch = s.x_cg[0] + v.cg_to_hitch.r * to_hitch.cos;
-    s.z_hitch = s.z_cg[0] + v.cg_to_hitch.r * to_hitch.sin;
-    if (v.unit_count == 2) place_trailer(v, g, s, options);
+    finish_position(el, v, g, s, options);
     return out;
 }
 

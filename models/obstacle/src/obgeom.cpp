@@ -1,6 +1,6 @@
 // OBGEOM [L2527-2912]: obstacle breakpoints, hub profiles of every active support (mound cases M-A
 // and M-B of Fig. II.A.3, ditch cases D1-D4 of Fig. II.A.4), rotation by the predominant slope,
-// element lengths and quadratics, and STEP (ALGORITHM.md Sec. 5).
+// element lengths and quadratics, and STEP.
 #include <algorithm>
 #include <cmath>
 
@@ -194,14 +194,14 @@ Geometry obgeom(const Vehicle& v, const Obstacle& ob, double slope, const Geomet
         else ditch_hub(hub, g, hub.radius_in, h, theta, options.ditch_bottom_check);
     }
 
-    // Sec. 5.6: rotation about breakpoint 2 by the predominant slope.
+    // Rotation about breakpoint 2 by the predominant slope.
     for (int i = 0; i < breakpoints; ++i) {
         rotate(g.ox[i], g.oz[i], slope, false);
         for (int k = 0; k < support_slots; ++k)
             if (g.active[k]) rotate(g.hub[k].hx[i], g.hub[k].hz[i], slope, options.angle_snap);
     }
 
-    // Sec. 5.7-5.8: lengths, angles, element kinds and quadratics.
+    // Lengths, angles, element kinds and quadratics.
     for (int i = 0; i < elements; ++i) g.ofl[i] = std::hypot(g.ox[i + 1] - g.ox[i], g.oz[i + 1] - g.oz[i]);
     const double face = g.flat ? 0.0 : theta;
     const std::array<double, elements> oa = {slope, 0, slope + face, 0, slope, 0, slope - face, 0, slope};
@@ -209,7 +209,7 @@ Geometry obgeom(const Vehicle& v, const Obstacle& ob, double slope, const Geomet
     for (int k = 0; k < support_slots; ++k)
         if (g.active[k]) elements_of(g.hub[k], g, is_mound, g.flat);
 
-    // Sec. 5.9: STEP = max(49 % of the shortest hub element of supports 1..NSUSP, 1 in).
+    // STEP = max(49 % of the shortest hub element of supports 1..NSUSP, 1 in).
     double step = 1000.0;
     for (int k = 0; k < nsusp; ++k)
         for (double len : g.hub[k].length)

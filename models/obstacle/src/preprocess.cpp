@@ -1,4 +1,4 @@
-// Vehicle preprocessor, inline in the OBS78B main program [L1902-2071] (ALGORITHM.md Sec. 3).
+// Vehicle preprocessor, inline in the OBS78B main program [L1902-2071].
 #include <cmath>
 
 #include "models/obstacle/atn2.hpp"
@@ -48,6 +48,42 @@ std::vector<Polar> bottom_polar(const std::vector<ProfilePoint>& points, double 
     return out;
 }
 
+void loaded_prime_mover(Vehicle& v, const VehicleInput& in, double refht) {
+    // The datum: every height of the vehicle file is above the ground, vehicle empty and at rest
+    // (seed OCR lines 543-548, Sec. II.B.1; Table III.A.1 cards 3, 13, 14, 17, 20 at lines 1438,
+    // 1384-1390, 1398, 1478-1481; Appendix B labels "VEH. CG ABOVE GROUND", "LOAD CG WRT GROUND",
+    // lines 5038-5039). The listing subtracts REFHT1 from each (lines 1883-1899). Other datums were
+    // tried on the published rows and are not supported: README.md "The vehicle-file datum".
+    // The prime-mover CG with payload (CGFZ negative = downward).
+    const double empty1 = -v.load_lb[0] - v.load_lb[1];  // CGFZ1
+    const double cgx1 = -(v.load_lb[0] * v.x_in[0] + v.load_lb[1] * v.x_in[1]) / empty1;
+    const double cgz1 = in.cg_height_in - refht;
+    const double zee1 = in.payload.z_in - refht;
+    v.cg_force_z_lb[0] = empty1 - in.payload.weight_lb;
+    v.cg_x_in[0] = (empty1 * cgx1 - in.payload.weight_lb * in.payload.x_in) / v.cg_force_z_lb[0];
+    v.cg_z_in[0] = (empty1 * cgz1 - in.payload.weight_lb * zee1) / v.cg_force_z_lb[0];
+}
+
+// The trailer (second unit), its CG with payload and polar vectors about the hitch.
+void trailer_unit(Vehicle& v, const TrailerInput& t, double refht) {
+    copy_support(v, trailer_axle, t.support);
+    v.load_lb[2] = t.support.load_lb;
+    v.tongue_weight_lb = t.tongue_weight_lb;
+    v.payload2_lb = t.payload.weight_lb;
+    const double empty2 = -v.load_lb[2] - t.tongue_weight_lb;  // CGFZ2
+    const double cgx2 = -v.load_lb[2] * v.x_in[2] / empty2;
+    const double cgz2 = t.cg_height_in - refht;
+    const double zee2 = t.payload.z_in - refht;
+    v.cg_force_z_lb[1] = empty2 - t.payload.weight_lb;
+    v.cg_x_in[1] = (empty2 * cgx2 - t.payload.weight_lb * t.payload.x_in) / v.cg_force_z_lb[1];
+    v.cg_z_in[1] = (empty2 * cgz2 - t.payload.weight_lb * zee2) / v.cg_force_z_lb[1];
+    v.hitch_to_cg2 = polar(v.cg_x_in[1], v.cg_z_in[1]);
+    const double xhb = v.x_in[2];
+    const double zhb = -refht + v.radius_in[2];
+    v.to_support[2] = polar(xhb, zhb);
+    limit_wheels(v, trailer_axle, xhb, zhb);
+}
+
 }  // namespace
 
 Vehicle preprocess(const VehicleInput& in, const PreprocessOptions& options) {
@@ -65,21 +101,9 @@ Vehicle preprocess(const VehicleInput& in, const PreprocessOptions& options) {
     v.load_lb[1] = in.supports[1].load_lb;
     v.payload1_lb = in.payload.weight_lb;
 
-    // The datum: every height of the vehicle file is above the ground, vehicle empty and at rest
-    // (seed OCR lines 543-548, Sec. II.B.1; Table III.A.1 cards 3, 13, 14, 17, 20 at lines 1438,
-    // 1384-1390, 1398, 1478-1481; Appendix B labels "VEH. CG ABOVE GROUND", "LOAD CG WRT GROUND",
-    // lines 5038-5039). The listing subtracts REFHT1 from each (lines 1883-1899). Other datums were
-    // tried on the published rows and are not supported: README.md "The vehicle-file datum".
-    // Sec. 3.2: prime-mover CG with payload (CGFZ negative = downward).
-    const double empty1 = -v.load_lb[0] - v.load_lb[1];  // CGFZ1
-    const double cgx1 = -(v.load_lb[0] * v.x_in[0] + v.load_lb[1] * v.x_in[1]) / empty1;
-    const double cgz1 = in.cg_height_in - refht;
-    const double zee1 = in.payload.z_in - refht;
-    v.cg_force_z_lb[0] = empty1 - in.payload.weight_lb;
-    v.cg_x_in[0] = (empty1 * cgx1 - in.payload.weight_lb * in.payload.x_in) / v.cg_force_z_lb[0];
-    v.cg_z_in[0] = (empty1 * cgz1 - in.payload.weight_lb * zee1) / v.cg_force_z_lb[0];
+    loaded_prime_mover(v, in, refht);
 
-    // Sec. 3.3: polar vectors about CG1. THETOH(1) in [-pi, pi).
+    // Polar vectors about CG1. THETOH(1) in [-pi, pi).
     v.cg_to_hitch.r = std::hypot(v.cg_x_in[0], v.cg_z_in[0]);
     const double acg = atn2(v.cg_z_in[0], v.cg_x_in[0]);
     v.cg_to_hitch.angle = acg + units::pi;
@@ -104,28 +128,9 @@ Vehicle preprocess(const VehicleInput& in, const PreprocessOptions& options) {
         }
     }
 
-    // Sec. 3.4: trailer, polar vectors about the hitch.
-    if (in.trailer) {
-        const auto& t = *in.trailer;
-        copy_support(v, trailer_axle, t.support);
-        v.load_lb[2] = t.support.load_lb;
-        v.tongue_weight_lb = t.tongue_weight_lb;
-        v.payload2_lb = t.payload.weight_lb;
-        const double empty2 = -v.load_lb[2] - t.tongue_weight_lb;  // CGFZ2
-        const double cgx2 = -v.load_lb[2] * v.x_in[2] / empty2;
-        const double cgz2 = t.cg_height_in - refht;
-        const double zee2 = t.payload.z_in - refht;
-        v.cg_force_z_lb[1] = empty2 - t.payload.weight_lb;
-        v.cg_x_in[1] = (empty2 * cgx2 - t.payload.weight_lb * t.payload.x_in) / v.cg_force_z_lb[1];
-        v.cg_z_in[1] = (empty2 * cgz2 - t.payload.weight_lb * zee2) / v.cg_force_z_lb[1];
-        v.hitch_to_cg2 = polar(v.cg_x_in[1], v.cg_z_in[1]);
-        const double xhb = v.x_in[2];
-        const double zhb = -refht + v.radius_in[2];
-        v.to_support[2] = polar(xhb, zhb);
-        limit_wheels(v, trailer_axle, xhb, zhb);
-    }
+    if (in.trailer) trailer_unit(v, *in.trailer, refht);
 
-    // Sec. 3.5: hub-profile radius of tracked vehicles (EFTRAD), profile lowering BPRFDL.
+    // Hub-profile radius of tracked vehicles (EFTRAD), profile lowering BPRFDL.
     if (in.tracked) {
         const double spacing = v.x_in[0] - v.x_in[1];
         for (int i : {front, rear}) v.hub_radius_in[i] = in.girderized ? spacing : 0.5 * spacing;

@@ -1,4 +1,4 @@
-// Trailer placement in MOVEB [L3852-3940] (ALGORITHM.md Sec. 9.3): the trailer hangs on the hitch and
+// Trailer placement in MOVEB [L3852-3940]: the trailer hangs on the hitch and
 // its support sits on hub profile 3, found with WHEEL2 at the right distance behind the hitch.
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// WHEEL1, WHEEL2 [L4244-4369] (ALGORITHM.md Sec. 6); WHEEL3 is inline in geometry.hpp (ELEVAT calls it most).
+// WHEEL1, WHEEL2 [L4244-4369]; WHEEL3 is inline in geometry.hpp (ELEVAT calls it most).
 #include <algorithm>
 #include <cmath>
 

@@ -18,9 +18,7 @@ obstacle_test(obstacle_input_test unit input_test.cpp importer_test.cpp)
 obstacle_test(obstacle_model_test models model_test.cpp invariants_test.cpp)
 obstacle_test(obstacle_validation_test validation validation_test.cpp)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/table/CMakeLists.txt)
-  add_subdirectory(table)
-endif()
+add_subdirectory(table)
 
 obstacle_test(obstacle_solver_outcomes_test models solver_outcomes_test.cpp)
 

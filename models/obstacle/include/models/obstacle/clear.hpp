@@ -1,11 +1,11 @@
 // CLEAR [L2914-3149]: minimum vertical clearance between the vehicle bottom profile (and the hitch)
-// and the obstacle polyline at the current position (ALGORITHM.md Sec. 7). Negative = interference.
+// and the obstacle polyline at the current position. Negative = interference.
 #pragma once
 
 #include <vector>
 
 #include "models/obstacle/geometry.hpp"
-#include "models/obstacle/sincos_memo.hpp"
+#include "models/obstacle/detail/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 

@@ -1,6 +1,6 @@
 // One obstacle crossing: the OBS78B obstacle loop body [L2185-2520] — the vertical check, OBGEOM,
 // the initial position, the movement loop (CLEAR, FORCES, MOVEB) and the per-obstacle results
-// CLRMIN, FOOMAX, FOO (ALGORITHM.md Sec. 4 and 11).
+// CLRMIN, FOOMAX, FOO.
 #pragma once
 
 #include <array>

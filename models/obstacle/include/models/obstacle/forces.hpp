@@ -1,5 +1,5 @@
 // FORCES / CALFUN / NFORCE [L3151-3567]: quasi-static equilibrium of the vehicle at one position
-// and the summed tractive force FSUM (ALGORITHM.md Sec. 8).
+// and the summed tractive force FSUM.
 //
 // Axes: vehicle-fixed ground-parallel ("superscript F"): origin at the hitch, x forward, z up,
 // parallel to the ground-fixed frame. Moments about the hitch, CCW positive. Forces on the vehicle.
@@ -12,7 +12,7 @@
 #include <array>
 
 #include "models/obstacle/eqsol.hpp"
-#include "models/obstacle/sincos_memo.hpp"
+#include "models/obstacle/detail/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 

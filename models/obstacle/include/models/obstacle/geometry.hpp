@@ -1,5 +1,5 @@
 // OBGEOM: the obstacle polyline and the hub profiles (Figures II.A.3/4), and the geometry helpers
-// WHEEL1/WHEEL2/WHEEL3 (ALGORITHM.md Sec. 5-6).
+// WHEEL1/WHEEL2/WHEEL3.
 //
 // Ground-fixed ("primed") frame: origin at obstacle breakpoint 2 (the approach base corner of a
 // mound, the approach edge of a ditch) before the rotation by the predominant slope; x' forward

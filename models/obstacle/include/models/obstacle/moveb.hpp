@@ -1,6 +1,6 @@
 // MOVEB / ELEVAT [L3568-4240]: advance the prime-mover CG by STEP with every loaded wheel centre on
 // its hub profile; the bogie-limit state machine; spridler substitution (tracked vehicles); the
-// hitch; trailer placement with WHEEL2 (ALGORITHM.md Sec. 9).
+// hitch; trailer placement with WHEEL2.
 //
 // MOVEB unknowns XL: CG x', z', pitch, then the relative beam angle of each free bogie (both wheels
 // loaded). Equations ELEV: the step constraint, then the elevation of each loaded wheel centre
@@ -10,7 +10,7 @@
 #include "models/obstacle/eqsol.hpp"
 #include "models/obstacle/geometry.hpp"
 #include "models/obstacle/options.hpp"
-#include "models/obstacle/sincos_memo.hpp"
+#include "models/obstacle/detail/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 

@@ -20,7 +20,7 @@
 #include <cmath>
 #include <limits>
 
-#include "models/obstacle/small_types.hpp"
+#include "models/obstacle/detail/small_types.hpp"
 
 namespace sweep::obstacle::small_kernels {
 

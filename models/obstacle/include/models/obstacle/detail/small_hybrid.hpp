@@ -19,8 +19,8 @@
 #include <Eigen/Jacobi>
 #include <unsupported/Eigen/NonLinearOptimization>
 
-#include "models/obstacle/small_kernels.hpp"
-#include "models/obstacle/small_types.hpp"
+#include "models/obstacle/detail/small_kernels.hpp"
+#include "models/obstacle/detail/small_types.hpp"
 
 namespace sweep::obstacle {
 
