@@ -23,6 +23,7 @@ EqsolSettings forces_settings(const Options& o) {
         s.cauchy_first_step = false;
         s.maxfun = 2000;
     }
+    s.secant_start = o.refined_step_in > 0.0;  // sampling "refined": positions 1/32 in apart
     return s;
 }
 

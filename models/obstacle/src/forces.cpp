@@ -259,6 +259,9 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
         if (v.bogie[i] && s.nw[i] != BogieState::front_only) { ++n; salpha += setup.sin_slope[i][1] - crr[i]; }
     }
     xn[0] = salpha / n;  // n >= 1: support 1 always has a loaded wheel
+    const bool secant = settings.secant_start && memo && memo->secant_valid && memo->setup.nw == setup.nw;
+    if (secant)  // sampling "refined": the last advance once more (exact where the forces are constant)
+        for (int l = 0; l < neq; ++l) xn[l] = xn_in[l] + (xn_in[l] - memo->before_last[l]);
 
     std::array<double, 6> scale{};
     scale[0] = 1.0;
@@ -286,6 +289,10 @@ ForcesResult forces(const Vehicle& v, const State& s, const std::array<double, s
         for (int l = 0; l < neq; ++l) fvec[l] = r[l];
     };
     if (memo && same_solve(*memo, setup, x0, scale, settings)) return memo->result;
+    if (settings.secant_start && memo) {
+        memo->secant_valid = memo->valid && memo->setup.nw == setup.nw;
+        memo->before_last = xn_in;
+    }
     ForcesResult out;
     out.solver = eqsol(residual, x0, settings);
     out.xn = unscale(out.solver.x);

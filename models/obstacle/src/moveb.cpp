@@ -25,7 +25,9 @@ struct Elevat {
     bool euclidean_step = false;
     mutable State scratch{};  // positions of a trial point, thrown away
 
+    bool refined = false;  // sampling "refined": start from the last advance (MovebMemo)
     bool free_bogie(int i) const { return v.bogie[i] && nw[i] == BogieState::both; }
+    int states() const { return (neql * 8 + int(nw[0])) * 8 + int(nw[1]); }
     const HubProfile& single_hub(int i) const {  // U17: the substituted spridler rides profile K=1/2
         return (nw[i] == BogieState::spridler && !options.spridler_on_support_profile) ? g.hub[front_spridler + i]
                                                                                        : g.hub[i];
@@ -91,8 +93,19 @@ void solve_pass(Elevat& el, const Geometry& g, State& s, SmallVector& xl, double
     x0[1] = el.z_prev + g.step_in * travel.sin;
     x0[2] = pitch_prev;  // XL(4..) keep the last solved bogie angles
     auto residual = [&](const SmallVector& x, SmallVector& f) { el(x, f, nullptr); };
-    const EqsolResult r = eqsol(residual, x0, settings);
-    out.calls += r.calls;
+    EqsolResult r;
+    if (el.refined && el.memo.advance_states == el.states()) {  // the same equations as last time
+        SmallVector secant = x0;  // the last advance once more: exact on a line, O(STEP^2) on an arc
+        secant[0] = el.x_prev + el.memo.advance[0];
+        secant[1] = el.z_prev + el.memo.advance[1];
+        secant[2] = pitch_prev + el.memo.advance[2];
+        r = eqsol(residual, secant, settings);
+        out.calls += r.calls;
+    }
+    if (!(r.ssq <= settings.acc)) {  // (past a corner the secant start can miss: the listing's start)
+        r = eqsol(residual, x0, settings);
+        out.calls += r.calls;
+    }
     SmallVector elev(n);
     el(r.x, elev, &s);  // re-evaluate at the returned point: sets all positions
     out.ssq = elev.squaredNorm();
@@ -168,6 +181,7 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     Elevat el{v, g, options, memo ? *memo : local};
     el.step = g.step_in;
     el.euclidean_step = options.tolerance == ToleranceMode::tight || options.refined_step_in > 0.0;
+    el.refined = options.refined_step_in > 0.0;
     el.x_prev = s.x_cg[0];
     el.z_prev = s.z_cg[0];
     const double pitch_prev = s.pitch[0];
@@ -188,6 +202,10 @@ MovebResult moveb(const Vehicle& v, const Geometry& g, State& s, double slope, c
     s.nw[0] = el.nw[0];
     s.nw[1] = el.nw[1];
     out.spridler_substituted = el.nw[0] == BogieState::spridler || el.nw[1] == BogieState::spridler;
+    if (el.refined) {
+        el.memo.advance = {s.x_cg[0] - el.x_prev, s.z_cg[0] - el.z_prev, s.pitch[0] - pitch_prev};
+        el.memo.advance_states = out.passes == 1 && !out.passes_exhausted ? el.states() : -1;
+    }
     finish_position(el, v, g, s, options);
     return out;
 }

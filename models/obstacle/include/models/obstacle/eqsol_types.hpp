@@ -14,6 +14,9 @@ struct EqsolSettings {
     int maxfun = 500;      // MAXFUN
     // NS01A's first step: its step bound starts at the Cauchy (steepest-descent) step, not DMAX.
     bool cauchy_first_step = false;
+    // Sampling "refined" only: the caller starts from the last two solutions extrapolated (its
+    // positions are 1/32 in apart), not from the listing's first guess.
+    bool secant_start = false;
 };
 
 enum class EqsolStatus { converged, too_many_calls, no_progress, non_finite };

@@ -69,6 +69,10 @@ struct ForcesMemo {
     std::array<double, 6> scale{};
     EqsolSettings settings{};
     ForcesResult result{};
+    // settings.secant_start: the solution before the last one, and whether the last two solves
+    // had the same wheel states (then the next starts from their extrapolation).
+    ForceUnknowns before_last{};
+    bool secant_valid = false;
 };
 
 // FORCES: starting values and scaling as the listing, EQSOL, then CALFUN again at the returned

@@ -29,6 +29,11 @@ struct MovebResult {
 struct MovebMemo {
     SinCosMemo travel, hitch;
     std::array<SinCosMemo, 2> support_direction{}, beam_direction{}, limit_direction{}, spridler_direction{};
+    // Sampling "refined": the last position's advance of CG x', z' and pitch, and the wheel
+    // states it was solved with (-1: none); the next solve of those states starts one such
+    // advance further on.
+    std::array<double, 3> advance{};
+    int advance_states = -1;
 };
 
 MovebResult moveb(const Vehicle& vehicle, const Geometry& geometry, State& state, double slope_rad,
