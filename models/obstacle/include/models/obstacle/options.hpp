@@ -1,5 +1,5 @@
 // Every UNCERTAIN choice of the port that is switchable, with the listing's (legacy) value as the
-// default. See README.md "Uncertain readings" for the evidence behind each default.
+// default. See README.md "Readings of the OCR and gaps" for the evidence behind each default.
 #pragma once
 
 namespace sweep::obstacle {
