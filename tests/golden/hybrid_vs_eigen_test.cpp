@@ -1,4 +1,4 @@
-// The obstacle model's restated hybrj (small_hybrid.hpp, stack storage) against the solver it
+// The obstacle model's restated hybrj (detail/small_hybrid.hpp, stack storage) against the solver it
 // restates, Eigen's HybridNonLinearSolver (unsupported/Eigen/NonLinearOptimization), on real OBS78B
 // systems: FORCES and MOVEB at positions of M151 and M60A1 crossings (obstacle_systems.hpp).
 //
@@ -13,7 +13,7 @@
 // solvers change alike.
 //
 // One known difference of the two is Eigen's: where r1updt meets w(j) = 0 it applies an
-// uninitialised rotation (see small_hybrid.hpp), so its result is undefined there and a system
+// uninitialised rotation (see detail/small_hybrid.hpp), so its result is undefined there and a system
 // taking that branch would be no valid comparison. The 44 systems here agree bit for bit.
 #include <gtest/gtest.h>
 
