@@ -149,13 +149,15 @@ public:
         if (errors_.size() < limit) errors_.push_back(e);
         else ++dropped_;
     }
-    // Runs `check`, keeping its InputError instead of letting it end the pass.
+    // Runs `check`, keeping its InputError instead of letting it end the pass; false if it threw.
     template <class Check>
-    void collect(Check&& check) {
+    bool collect(Check&& check) {
         try {
             check();
+            return true;
         } catch (const InputError& e) {
             add(e);
+            return false;
         }
     }
     // The first mistake, carrying the others, in the file each sits in.
@@ -182,7 +184,8 @@ void walk(const Declarations& decls, const json& node, const std::string& patter
           const std::string& pointer, UsualRangeNotes* notes, Mistakes& mistakes) {
     if (!pattern.empty()) {
         if (const auto* decl = decls.exact(pattern)) {
-            if (!node.is_null()) mistakes.collect([&] { check_value(*decl, node, pointer, notes); });
+            // a value of the wrong type: its insides are not worth a mistake each
+            if (!node.is_null() && !mistakes.collect([&] { check_value(*decl, node, pointer, notes); })) return;
             if (Declarations::is_container(*decl) && !decls.has_children(pattern)) return;
         } else if (!decls.has_children(pattern)) {
             if (decls.open_ancestor(pattern)) return;
