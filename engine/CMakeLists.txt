@@ -31,6 +31,7 @@ add_custom_target(sweep_build_info
 add_library(sweep_engine STATIC
   src/json_path.cpp src/axes.cpp src/study_json.cpp src/json_limits.cpp src/hash.cpp src/validate.cpp
   src/h5.cpp src/h5_vet.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/journal.cpp src/h5_reader.cpp
+  src/csv_export.cpp src/column_order.cpp src/row_filter.cpp src/decimal_grid.cpp
   src/study_io.cpp src/sampling.cpp src/runner.cpp src/provenance.cpp
   src/identity.cpp src/output_lock.cpp src/output_path.cpp src/study_run.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)

@@ -1,4 +1,4 @@
-// sweep info OUT.h5 [--failures]  and  sweep export OUT.h5 [--csv FILE] [--columns a,b,...]
+// sweep info OUT.h5 [--failures]
 #include <algorithm>
 #include <map>
 #include <tuple>
@@ -8,7 +8,6 @@
 #include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/journal.hpp"
-#include "sweep/output_path.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep::cli {
@@ -106,18 +105,6 @@ void info(const std::string& path, bool failures) {
     if (failures) print_reasons(table, s.failed, s.flagged);
 }
 
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    while (start <= text.size() && !text.empty()) {
-        const auto comma = text.find(',', start);
-        out.push_back(text.substr(start, comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
-}
-
 }  // namespace
 
 void setup_info(CLI::App& app, Context&) {
@@ -127,27 +114,6 @@ void setup_info(CLI::App& app, Context&) {
     cmd->add_option("results", *path, "results file (HDF5)")->required();
     cmd->add_flag("--failures", *failures, "list the failed runs with their messages");
     cmd->callback([path, failures] { info(*path, *failures); });
-}
-
-void setup_export(CLI::App& app, Context&) {
-    auto path = std::make_shared<std::string>();
-    auto csv = std::make_shared<std::string>();
-    auto columns = std::make_shared<std::string>();
-    auto* cmd = app.add_subcommand("export", "write /runs as a flat CSV table");
-    cmd->add_option("results", *path, "results file (HDF5)")->required();
-    cmd->add_option("--csv", *csv, "CSV file to write (default: standard output)");
-    cmd->add_option("--columns", *columns, "comma-separated column names (default: all)");
-    cmd->callback([path, csv, columns] {
-        if (csv->empty()) {
-            export_csv(*path, std::cout, split(*columns));
-            return;
-        }
-        const auto out = check_output_path(*csv, {{*path, "the results file being exported"}});
-        remove_stale_temporaries(out);
-        ReplacingFile file(out);
-        export_csv(*path, file.stream(), split(*columns));
-        file.commit();
-    });
 }
 
 }  // namespace sweep::cli

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "sweep/export.hpp"
 #include "sweep/study.hpp"
 #include "sweep/validate.hpp"
 
@@ -19,7 +20,11 @@ struct PlanArgs {
     bool allow_ref_outside = false;
 };
 
-std::string cell(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+// Numbers as the shortest text that reads back as the same double, as export writes them.
+std::string cell(const json& value) {
+    if (value.is_number_float()) return shortest_text(value.get<double>());
+    return value.is_string() ? value.get<std::string>() : value.dump();
+}
 
 void plan(const PlanArgs& args, Context& context) {
     const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});

@@ -120,6 +120,7 @@ Buffer defaults(const ColumnSchema& column, const std::map<std::string, columns:
         return std::vector<double>(n, std::numeric_limits<double>::quiet_NaN());
     case h5::Type::i64:
         if (spec && spec->source == columns::Source::case_index) return columns::case_indices(*spec, plan, ids);
+        if (spec && spec->source == columns::Source::param) return columns::param_integers(*spec, plan, ids);
         if (column.name == "run_id") return std::vector<std::int64_t>(ids.begin(), ids.end());
         return std::vector<std::int64_t>(n, 0);
     case h5::Type::u64: {
@@ -132,6 +133,9 @@ Buffer defaults(const ColumnSchema& column, const std::map<std::string, columns:
         return v;
     }
     case h5::Type::i8: return std::vector<std::int8_t>(n, column.name == "status" ? std::int8_t{2} : std::int8_t{0});
+    case h5::Type::b8:
+        if (spec && spec->source == columns::Source::param) return columns::param_flags(*spec, plan, ids);
+        return std::vector<std::int8_t>(n, 0);
     case h5::Type::str:
         if (spec) return columns::param_strings(*spec, plan, ids);
         return std::vector<std::string>(n);

@@ -1,11 +1,28 @@
 #include "columns.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sweep/study.hpp"
 #include "sweep/validate.hpp"
 
 namespace sweep::columns {
+
+namespace {
+
+// As typed: booleans as booleans, integers of a parameter declared integer as integers, other
+// numbers as doubles, anything else (strings, lists, objects) as text.
+h5::Type param_type(const AxisParam& param, const ParameterDecl* decl) {
+    const auto& v = param.values;
+    if (std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_boolean(); })) return h5::Type::b8;
+    if (!std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); })) return h5::Type::str;
+    const bool integral = std::all_of(v.begin(), v.end(), [](const json& x) {
+        return x.is_number_integer() || (std::abs(x.get<double>()) < 9e15 && x.get<double>() == std::trunc(x.get<double>()));
+    });
+    return decl && decl->type == ValueType::integer && integral ? h5::Type::i64 : h5::Type::f64;
+}
+
+}  // namespace
 
 std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
     std::vector<Spec> specs = {
@@ -30,10 +47,10 @@ std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
         }
         for (std::size_t p = 0; p < axis.params.size(); ++p) {
             const auto& param = axis.params[p];
-            const bool numeric = std::all_of(param.values.begin(), param.values.end(), [](const json& v) { return v.is_number(); });
             const auto* decl = find_declaration(model, param.path);
-            Spec c{param.path.text(), numeric ? h5::Type::f64 : h5::Type::str, Source::param, decl ? decl->unit : "", "parameter",
-                   decl ? decl->description : "swept by " + axis.pointer};
+            Spec c{param.path.text(), param_type(param, decl),
+                   Source::param,     decl ? decl->unit : "",
+                   "parameter",       decl ? decl->description : "swept by " + axis.pointer};
             c.axis = a;
             c.param = p;
             specs.push_back(c);
@@ -73,6 +90,22 @@ std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const s
     return out;
 }
 
+std::vector<std::int64_t> param_integers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<std::int64_t> out;
+    out.reserve(run_ids.size());
+    const auto& values = plan.axes()[spec.axis].params[spec.param].values;
+    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(values[plan.index(id, spec.axis)].get<double>()));
+    return out;
+}
+
+std::vector<std::int8_t> param_flags(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<std::int8_t> out;
+    out.reserve(run_ids.size());
+    const auto& values = plan.axes()[spec.axis].params[spec.param].values;
+    for (auto id : run_ids) out.push_back(values[plan.index(id, spec.axis)].get<bool>() ? 1 : 0);
+    return out;
+}
+
 std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
     std::vector<std::int64_t> out;
     out.reserve(run_ids.size());
@@ -106,6 +139,7 @@ h5::Type type_of(hid_t dataset) {
     h5::Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
     switch (H5Tget_class(type.id())) {
     case H5T_STRING: return h5::Type::str;
+    case H5T_ENUM: return h5::Type::b8;
     case H5T_FLOAT: return h5::Type::f64;
     case H5T_INTEGER: {
         const auto size = H5Tget_size(type.id());

@@ -32,6 +32,8 @@ Spec output(const Model& model, std::uint32_t output, std::int32_t index);  // t
 
 // Values of a plan-derived column (ids and parameters) for the given run_ids.
 std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
+std::vector<std::int64_t> param_integers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
+std::vector<std::int8_t> param_flags(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
 std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
 std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids);
 

@@ -66,12 +66,34 @@ void silence_errors() {
     });
 }
 
+namespace {
+
+// Made once and kept for the process (HDF5 closes it at exit).
+hid_t boolean_type() {
+    static const hid_t type = [] {
+        const hid_t t = H5Tenum_create(H5T_NATIVE_INT8);
+        const std::int8_t no = 0, yes = 1;
+        H5Tenum_insert(t, "FALSE", &no);
+        H5Tenum_insert(t, "TRUE", &yes);
+        return t;
+    }();
+    return type;
+}
+
+bool is_enum(hid_t dataset) {
+    Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
+    return H5Tget_class(type.id()) == H5T_ENUM;
+}
+
+}  // namespace
+
 hid_t native(Type type) {
     switch (type) {
     case Type::f64: return H5T_NATIVE_DOUBLE;
     case Type::i64: return H5T_NATIVE_INT64;
     case Type::u64: return H5T_NATIVE_UINT64;
     case Type::i8: return H5T_NATIVE_INT8;
+    case Type::b8: return boolean_type();
     case Type::str: break;
     }
     return -1;
@@ -342,6 +364,11 @@ std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, st
 }
 
 std::vector<double> read_doubles(hid_t dataset, const std::string& what) {
+    if (is_enum(dataset)) {  // booleans: HDF5 converts no enum to a number
+        std::vector<std::int8_t> flags(length(dataset));
+        if (!flags.empty()) check(H5Dread(dataset, boolean_type(), H5S_ALL, H5S_ALL, H5P_DEFAULT, flags.data()), what + ": reading");
+        return std::vector<double>(flags.begin(), flags.end());
+    }
     std::vector<double> values(length(dataset));
     if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), what + ": reading");
     return values;

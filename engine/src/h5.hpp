@@ -37,8 +37,9 @@ private:
 void check(herr_t status, const std::string& what);
 void silence_errors();  // no HDF5 error stack on stderr: we throw instead
 
-enum class Type { f64, i64, u64, i8, str };
-hid_t native(Type type);  // H5T_NATIVE_* (a string type is made per use)
+// b8: a boolean, stored as h5py stores numpy bools (an int8 enum FALSE = 0, TRUE = 1), held as int8.
+enum class Type { f64, i64, u64, i8, str, b8 };
+hid_t native(Type type);  // H5T_NATIVE_* or the boolean enum (a string type is made per use)
 Handle string_type();     // variable-length UTF-8 string
 
 // Small files are built in memory (HDF5's core driver) and written with one write at close():

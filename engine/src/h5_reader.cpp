@@ -34,32 +34,47 @@ h5::Handle open_dataset(hid_t parent, const std::string& name, const std::string
     return h5::Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "opening " + what);
 }
 
-std::string format_double(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    return buffer;
-}
-
-std::string csv_escape(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"') out += '"';
-        out += c;
-    }
-    return out + "\"";
-}
+constexpr std::uintmax_t table_check_limit_bytes = 32u << 20;
 
 // The damage check's child reads a file the ways the commands do (errors are theirs to report).
 void read_like_the_commands(const std::string& path) {
     try { static_cast<void>(read_summary(path)); } catch (const std::exception&) {}
-    try { static_cast<void>(read_table(path)); } catch (const std::exception&) {}
+    // read_table holds every numeric column in memory: only for files that make that small (the
+    // walk that follows reads every dataset anyway, a slab at a time, as export does).
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size < table_check_limit_bytes) {
+        try {
+            static_cast<void>(read_table(path));
+        } catch (const std::exception&) {}
+    }
     try { static_cast<void>(study_from_results(path)); } catch (const std::exception&) {}
 }
 [[maybe_unused]] const bool readers_registered = [] {
     h5::set_damage_check_readers(read_like_the_commands);
     return true;
 }();
+
+// A block at a time: a 10^7-run file's status column whole would be 80 MB of int64.
+void count_statuses(hid_t status, const std::string& what, ResultsSummary& s) {
+    const std::uint64_t rows = h5::length(status);
+    std::vector<std::int64_t> block;
+    for (std::uint64_t first = 0; first < rows; first += 65536) {
+        block.resize(std::min<std::uint64_t>(65536, rows - first));
+        h5::read_rows(status, h5::Type::i64, first, block.size(), block.data(), what);
+        for (auto v : block) {
+            if (v == static_cast<std::int64_t>(RunStatus::ok))
+                ++s.ok;
+            else if (v == static_cast<std::int64_t>(RunStatus::failed))
+                ++s.failed;
+            else if (v == static_cast<std::int64_t>(RunStatus::flagged))
+                ++s.flagged;
+            else
+                ++s.not_run;
+        }
+    }
+    s.rows = s.ok + s.failed + s.not_run + s.flagged;
+}
 
 }  // namespace
 
@@ -91,15 +106,7 @@ ResultsSummary read_summary(const fs::path& path) {
         h5::Handle d = open_dataset(o.runs.id(), name, path.string() + ": /runs/" + name);
         s.columns.push_back({name, h5::read_attr_string(d.id(), "units"), h5::read_attr_string(d.id(), "role"),
                              h5::read_attr_string(d.id(), "description"), h5::is_string(d.id())});
-        if (name == "status") {
-            for (auto v : h5::read_int64(d.id(), path.string() + ": /runs/status")) {
-                if (v == static_cast<std::int64_t>(RunStatus::ok)) ++s.ok;
-                else if (v == static_cast<std::int64_t>(RunStatus::failed)) ++s.failed;
-                else if (v == static_cast<std::int64_t>(RunStatus::flagged)) ++s.flagged;
-                else ++s.not_run;
-            }
-            s.rows = s.ok + s.failed + s.not_run + s.flagged;
-        }
+        if (name == "status") count_statuses(d.id(), path.string() + ": /runs/status", s);
     }
     return s;
 }
@@ -143,48 +150,6 @@ ResultsTable read_table(const fs::path& path) {
         }
     }
     return t;
-}
-
-void export_csv(const fs::path& path, std::ostream& out, const std::vector<std::string>& wanted) {
-    const auto summary = read_summary(path);
-    auto o = open_results(path);
-    std::vector<const ColumnInfo*> chosen;
-    if (wanted.empty()) {
-        for (const auto& c : summary.columns) chosen.push_back(&c);
-    } else {
-        for (const auto& name : wanted) {
-            const ColumnInfo* found = nullptr;
-            for (const auto& c : summary.columns) if (c.name == name) found = &c;
-            if (!found) throw InputError("--columns", "no column \"" + name + "\" in " + path.string());
-            chosen.push_back(found);
-        }
-    }
-    // Columns are read whole; the run_id order of /runs is kept.
-    std::vector<std::vector<std::string>> text;
-    std::uint64_t rows = 0;
-    for (const auto* c : chosen) {
-        h5::Handle d = open_dataset(o.runs.id(), c->name, path.string() + ": /runs/" + c->name);
-        std::vector<std::string> cells;
-        if (c->is_string) {
-            cells = h5::read_strings(d.id(), path.string());
-        } else if (c->name == "run_id" || c->name == "status" || c->name == "point_hash") {
-            {
-                std::vector<std::uint64_t> raw(h5::length(d.id()));
-                if (!raw.empty()) h5::check(H5Dread(d.id(), H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data()), "reading");
-                for (auto v : raw) cells.push_back(std::to_string(v));
-            }
-        } else {
-            for (double v : h5::read_doubles(d.id(), path.string())) cells.push_back(format_double(v));
-        }
-        rows = std::max<std::uint64_t>(rows, cells.size());
-        text.push_back(std::move(cells));
-    }
-    for (std::size_t c = 0; c < chosen.size(); ++c) out << (c ? "," : "") << csv_escape(chosen[c]->name);
-    out << '\n';
-    for (std::uint64_t r = 0; r < rows; ++r) {
-        for (std::size_t c = 0; c < chosen.size(); ++c) out << (c ? "," : "") << (r < text[c].size() ? csv_escape(text[c][r]) : "");
-        out << '\n';
-    }
 }
 
 }  // namespace sweep

@@ -83,6 +83,12 @@ void write_column(hid_t runs, const columns::Spec& spec, const std::vector<RunRe
     case columns::Source::param:
         if (spec.type == h5::Type::str) {
             h5::write_string_rows(dataset.id(), 0, columns::param_strings(spec, plan, ids), what);
+        } else if (spec.type == h5::Type::b8) {
+            const auto v = columns::param_flags(spec, plan, ids);
+            h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        } else if (spec.type == h5::Type::i64) {
+            const auto v = columns::param_integers(spec, plan, ids);
+            h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
         } else {
             const auto v = columns::param_numbers(spec, plan, ids);
             h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);

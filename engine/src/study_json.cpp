@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "decimal_grid.hpp"
 #include "json_limits.hpp"
 #include "sweep/error.hpp"
 #include "sweep/hash.hpp"
@@ -157,7 +158,12 @@ std::vector<json> range_values(const InputView& range) {
     if (count > static_cast<double>(max_axis_values)) range.fail("step", "the range has more than 1e8 values");
     std::vector<json> values;
     values.reserve(static_cast<std::size_t>(count));
-    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) values.emplace_back(start + static_cast<double>(k) * step);
+    // On the decimal grid as typed (decimal_grid.hpp); the binary formula only where it cannot apply.
+    const auto grid = decimal_grid::Grid::range(start, step);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) {
+        const auto exact = grid ? grid->value(k) : std::nullopt;
+        values.emplace_back(exact ? *exact : start + static_cast<double>(k) * step);
+    }
     return values;
 }
 
@@ -168,9 +174,11 @@ std::vector<json> linspace_values(const InputView& spec) {
     const auto num = spec.integer("num", Range{.min = 1, .max = static_cast<double>(max_axis_values)});
     std::vector<json> values;
     values.reserve(static_cast<std::size_t>(num));
+    const auto grid = num > 1 ? decimal_grid::Grid::linspace(start, stop, static_cast<std::uint64_t>(num - 1)) : std::nullopt;
     for (long long k = 0; k < num; ++k) {
         const double t = num == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(num - 1);
-        values.emplace_back(k == num - 1 ? stop : start + t * (stop - start));
+        const auto exact = grid ? grid->value(static_cast<std::uint64_t>(k)) : std::nullopt;
+        values.emplace_back(exact ? *exact : k == num - 1 ? stop : start + t * (stop - start));
     }
     return values;
 }

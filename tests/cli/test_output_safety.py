@@ -186,7 +186,7 @@ class RegularFilesAreReplaced(TempDirTest):
         run(["export", out, "--csv", self.path("latest.csv"), "--columns", "run_id,x0_m"], check=0)
         self.assertTrue(os.path.islink(self.path("latest.csv")))
         with open(csv) as f:
-            self.assertEqual(f.read(), "run_id,x0_m\n0,0.01\n1,0.02\n2,0.029999999999999999\n")
+            self.assertEqual(f.read(), "run_id,x0_m\n0,0.01\n1,0.02\n2,0.03\n")
         self.assertEqual(sorted(n for n in os.listdir(self.dir) if ".tmp-" in n), [])
 
 

@@ -1,4 +1,5 @@
 #include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -20,8 +21,40 @@ TEST(Axes, RangeIncludesAStopOnTheGrid) {
     ASSERT_EQ(s.axes[0].size(), 13u);
     EXPECT_EQ(s.axes[0].params[0].values.back(), 14.0);
     const auto t = study(R"([{"param": "x", "range": {"start": 0, "stop": 1, "step": 0.3}}])");
-    ASSERT_EQ(t.axes[0].size(), 4u);  // 0, 0.3, 0.6, 0.9: computed as start + k*step, not accumulated
-    EXPECT_EQ(t.axes[0].params[0].values[3].get<double>(), 3 * 0.3);
+    ASSERT_EQ(t.axes[0].size(), 4u);  // 0, 0.3, 0.6, 0.9: on the decimal grid, not 3 * 0.3 = 0.8999999999999999
+    EXPECT_EQ(t.axes[0].params[0].values[3].get<double>(), 0.9);
+}
+
+// The doubles nearest to the decimals typed: k / 10 is float("0.k"), never an accumulated 0.30000000000000004.
+TEST(Axes, RangeAndLinspaceValuesAreTheDecimalsTyped) {
+    const auto s = study(R"([{"param": "x", "range": {"start": 0, "stop": 1, "step": 0.1}},
+                             {"param": "y", "range": {"start": 5.88, "stop": 5.0, "step": -0.22}},
+                             {"param": "z", "linspace": {"start": 0, "stop": 0.2, "num": 5}},
+                             {"param": "w", "linspace": {"start": 1, "stop": 2, "num": 4}}])");
+    const auto& x = s.axes[0].params[0].values;
+    ASSERT_EQ(x.size(), 11u);
+    for (int k = 0; k <= 10; ++k) EXPECT_EQ(x[k].get<double>(), std::stod(k == 10 ? "1" : "0." + std::to_string(k))) << k;
+    EXPECT_EQ(x[3].get<double>(), 0.3);
+    EXPECT_EQ(x[7].get<double>(), 0.7);
+    const auto& y = s.axes[1].params[0].values;
+    ASSERT_EQ(y.size(), 5u);
+    EXPECT_EQ(y[1].get<double>(), 5.66);
+    EXPECT_EQ(y[4].get<double>(), 5.0);
+    const auto& z = s.axes[2].params[0].values;
+    EXPECT_EQ(z[1].get<double>(), 0.05);
+    EXPECT_EQ(z[3].get<double>(), 0.15);
+    // (1 * 2 + 2 * 1) / 3 = 4/3: the double nearest to the fraction, correctly rounded
+    const auto& w = s.axes[3].params[0].values;
+    EXPECT_EQ(w[1].get<double>(), 4.0 / 3.0);
+    EXPECT_EQ(w[2].get<double>(), 5.0 / 3.0);
+    EXPECT_EQ(w[3].get<double>(), 2.0);
+}
+
+// Scales 128-bit integers cannot hold together fall back to start + k * step.
+TEST(Axes, RangeOfFarApartScalesUsesTheBinaryFormula) {
+    const auto s = study(R"([{"param": "x", "range": {"start": 1e30, "stop": 1e30, "step": 1e-10}}])");
+    ASSERT_EQ(s.axes[0].size(), 1u);
+    EXPECT_EQ(s.axes[0].params[0].values[0].get<double>(), 1e30);
 }
 
 TEST(Axes, LinspaceHitsBothEnds) {

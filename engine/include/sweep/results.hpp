@@ -113,7 +113,5 @@ struct ResultsSummary {
 
 ResultsSummary read_summary(const std::filesystem::path& path);
 ResultsTable read_table(const std::filesystem::path& path);  // numeric columns + failures
-// All /runs columns as text (numbers with %.17g), for export.
-void export_csv(const std::filesystem::path& path, std::ostream& out, const std::vector<std::string>& columns);
 
 }  // namespace sweep
