@@ -1,6 +1,7 @@
 #include "layout.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -130,14 +131,41 @@ std::vector<Slab> slabs(const std::vector<hsize_t>& dims) {
     return out;
 }
 
+// Chunks of whole trailing dimensions (about 16384 values), shuffled and deflated like /runs; NaN
+// where no run wrote (as the description says of failed runs).
+h5::Handle table_creation(const std::vector<hsize_t>& dims) {
+    const std::size_t n = dims.size();
+    std::vector<hsize_t> chunk(dims);
+    std::uint64_t elements = 1;
+    for (std::size_t d = n; d-- > 0;) {
+        chunk[d] = std::max<hsize_t>(1, std::min<hsize_t>(dims[d], 16384 / elements));
+        elements *= chunk[d];
+    }
+    h5::Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "table creation list");
+    h5::check(H5Pset_chunk(dcpl.id(), static_cast<int>(n), chunk.data()), "table chunks");
+    h5::check(H5Pset_shuffle(dcpl.id()), "table shuffle filter");
+    h5::check(H5Pset_deflate(dcpl.id(), h5::deflate_level), "table deflate filter");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    h5::check(H5Pset_fill_value(dcpl.id(), H5T_NATIVE_DOUBLE, &nan), "table fill value");
+    return dcpl;
+}
+
 }  // namespace
 
 void write_tables(const h5::File& file, const Model& model, const RunPlan& plan, const Selection& selection) {
     if (!selection.whole() || plan.axes().empty()) return;
     for (const auto& axis : plan.axes()) if (!axis.numeric_single_param()) return;
-    bool any = false;
-    for (const auto& decl : model.outputs()) any = any || (!decl.grid_name.empty() && !decl.indexed);
-    if (!any || plan.run_count() > 100'000'000) return;
+    // Every scalar output, under its grid name where the model gives one (else its column name).
+    std::vector<std::pair<const OutputDecl*, std::string>> gridded;
+    for (const auto& decl : model.outputs()) {
+        if (decl.indexed) continue;
+        const std::string name = decl.grid_name.empty() ? decl.name : decl.grid_name;
+        const bool taken =
+            std::any_of(gridded.begin(), gridded.end(), [&](const auto& g) { return g.second == name; }) ||
+            std::any_of(plan.axes().begin(), plan.axes().end(), [&](const Axis& a) { return a.params.front().path.text() == name; });
+        if (!taken) gridded.emplace_back(&decl, name);
+    }
+    if (gridded.empty() || plan.run_count() > 100'000'000) return;
     const std::string where = file.path() + ": /tables";
 
     h5::Handle tables = h5::create_group(file.id(), "tables", file.path());
@@ -164,18 +192,18 @@ void write_tables(const h5::File& file, const Model& model, const RunPlan& plan,
     const auto pieces = slabs(dims);
     h5::Handle runs = h5::open_group(file.id(), "runs", file.path());
     std::vector<double> data;
-    for (const auto& decl : model.outputs()) {
-        if (decl.grid_name.empty() || decl.indexed) continue;
+    const h5::Handle dcpl = table_creation(dims);
+    for (const auto& [decl_ptr, grid_name] : gridded) {
+        const OutputDecl& decl = *decl_ptr;
         h5::Handle column(H5Dopen2(runs.id(), decl.name.c_str(), H5P_DEFAULT), H5Dclose, where + ": opening /runs/" + decl.name);
         h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "table space");
-        h5::Handle dataset(H5Dcreate2(group.id(), decl.grid_name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, H5P_DEFAULT,
-                                      H5P_DEFAULT),
-                           H5Dclose, where + ": creating " + decl.grid_name);
+        h5::Handle dataset(H5Dcreate2(group.id(), grid_name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
+                           H5Dclose, where + ": creating " + grid_name);
         for (const auto& slab : pieces) {
             data.resize(slab.rows);
             h5::read_rows(column.id(), h5::Type::f64, slab.first_row, slab.rows, data.data(), where + ": reading /runs/" + decl.name);
             h5::check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, slab.start.data(), nullptr, slab.count.data(), nullptr),
-                      where + ": selecting a slab of " + decl.grid_name);
+                      where + ": selecting a slab of " + grid_name);
             const hsize_t n[1] = {slab.rows};
             h5::Handle memory(H5Screate_simple(1, n, nullptr), H5Sclose, "memory space");
             h5::check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, memory.id(), space.id(), H5P_DEFAULT, data.data()), where + ": writing");
