@@ -62,8 +62,15 @@ class ValuesAsTyped(TempDirTest):
         rows = list(csv.reader(io.StringIO(run(["export", out, "--columns", "options.verbose,modes",
                                                 "--where", "options.verbose == true and modes > 1"], check=0).stdout)))
         self.assertEqual(rows, [["options.verbose", "modes"], ["true", "3"]])
-        # the other commands read the typed columns too
+        # the other commands read the typed columns too: info, and merge of shards (same bytes as one run)
         self.assertIn("options.verbose", run(["info", out], check=0).stdout)
+        for k in (0, 1):
+            run(["run", study, "-o", self.path(f"t{k}.h5"), "-q", "--shard", f"{k}/2"], check=0)
+        run(["merge", self.path("m.h5"), self.path("t0.h5"), self.path("t1.h5"), "-q"], check=0)
+        with h5py.File(out, "r") as one, h5py.File(self.path("m.h5"), "r") as merged:
+            for name in ("options.verbose", "modes"):
+                self.assertEqual(merged["runs"][name].dtype, one["runs"][name].dtype, name)
+                self.assertEqual(merged["runs"][name][()].tolist(), one["runs"][name][()].tolist(), name)
 
 
 class LoadAtScale(TempDirTest):
