@@ -71,6 +71,8 @@ def pretty(column, unit=""):
 
 
 def number(value):
+    if isinstance(value, (bool, np.bool_)):  # swept booleans are stored as booleans
+        return "yes" if value else "no"
     if isinstance(value, (float, np.floating)):
         return f"{value:g}"
     return {"true": "yes", "false": "no"}.get(value, str(value))
