@@ -79,6 +79,8 @@ def pretty(column, unit=""):
 
 
 def number(value):
+    if isinstance(value, (bool, np.bool_)):  # swept booleans are stored as booleans
+        return "yes" if value else "no"
     if isinstance(value, (float, np.floating)):
         return f"{value:g}"
     if isinstance(value, str) and value[:1] in ("[", "{"):  # a list- or object-valued axis: a short digest
