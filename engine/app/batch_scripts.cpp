@@ -15,6 +15,17 @@ std::string directives(const BatchJob& job) {
 
 std::string assign(const std::string& variable, const std::string& value) { return variable + "=" + shell_quote(value) + "\n"; }
 
+// A bash array of words, each single-quoted: more=('--set' 'a=1')
+std::string words(const std::string& variable, const std::vector<std::string>& values) {
+    if (values.empty()) return "";
+    std::string text = variable + "=(";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (i > 0) text += ' ';
+        text += shell_quote(values[i]);
+    }
+    return text + ")\n";
+}
+
 }  // namespace
 
 std::string part_file_name(std::uint64_t k, std::uint64_t tasks) {
@@ -23,18 +34,20 @@ std::string part_file_name(std::uint64_t k, std::uint64_t tasks) {
 
 std::string array_script(const BatchJob& job) {
     const std::string n = std::to_string(job.tasks);
-    return directives(job) + "#SBATCH --array=0-" + std::to_string(job.tasks - 1) + "\n#SBATCH --cpus-per-task=" +
-           std::to_string(job.cpus_per_task) +
+    return directives(job) + "#SBATCH --array=0-" + std::to_string(job.tasks - 1) +
+           "\n#SBATCH --cpus-per-task=" + std::to_string(job.cpus_per_task) +
            "\n#SBATCH --output=task-%a.log\n"
-           "# Written by sweep submit. Task K runs shard K/" + n + " of the study (run_id % " + n + " == K) into\n# part-K-of-" + n +
+           "# Written by sweep submit. Task K runs shard K/" +
+           n + " of the study (run_id % " + n + " == K) into\n# part-K-of-" + n +
            ".h5 and logs to task-K.log, both in this script's folder: the job's working directory\n"
            "# when submitted from there. Resubmit failed tasks from this folder with\n"
            "# sbatch --array=K,... array.sbatch\n"
            "set -u\n" +
-           assign("sweep", job.sweep) + assign("study", job.study) + assign("parts", job.scripts) +
+           assign("sweep", job.sweep) + assign("study", job.study) + assign("parts", job.scripts) + words("more", job.run_arguments) +
            "k=${SLURM_ARRAY_TASK_ID}\n"
-           "\"$sweep\" run \"$study\" -o \"$parts/part-$k-of-" + n + ".h5\" --shard \"$k/" + n +
-           "\" -j \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet" + (job.allow_ref_outside ? " --allow-ref-outside" : "") +
+           "\"$sweep\" run \"$study\" -o \"$parts/part-$k-of-" +
+           n + ".h5\" --shard \"$k/" + n + "\" -j \"${SLURM_CPUS_PER_TASK:-1}\" --resume --quiet" +
+           (job.allow_ref_outside ? " --allow-ref-outside" : "") + (job.run_arguments.empty() ? "" : " \"${more[@]}\"") +
            "\nrc=$?\n"
            "# 1 = the shard finished with some failed runs (recorded): still a success for the merge\n"
            "if [ \"$rc\" -le 1 ]; then exit 0; fi\nexit \"$rc\"\n";

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace sweep::cli {
 
@@ -26,6 +27,8 @@ struct BatchJob {
     std::string scripts;   // absolute path of the scripts folder (the parts go there too)
     std::string output;    // absolute path of the merged results file
     bool allow_ref_outside = false;
+    // more words for each task's `sweep run` (--set, --axis, --reuse with absolute paths), quoted in a bash array
+    std::vector<std::string> run_arguments;
 };
 
 // "part-K-of-N.h5": shard K's results file in the scripts folder.

@@ -69,6 +69,17 @@ void print_reasons(const ResultsTable& table, std::uint64_t failed, std::uint64_
     }
 }
 
+// "3 computed, 12 reused from old.h5" (sweep run --reuse: /provenance computed and reused_from).
+std::string reuse_line(const json& provenance) {
+    std::string text = std::to_string(provenance.value("computed", std::int64_t{0})) + " computed";
+    const json sources = json::parse(provenance["reused_from"].get<std::string>(), nullptr, false);
+    if (!sources.is_array()) return text + ", reused from an unreadable list";
+    for (const auto& src : sources) {
+        text += ", " + std::to_string(src.value("runs", std::int64_t{0})) + " reused from " + printable(src.value("file", std::string()));
+    }
+    return text;
+}
+
 void info(const std::string& path, bool failures) {
     const std::filesystem::path journal = Journal::folder_for(path);
     if (std::filesystem::is_directory(path)) return journal_info(path);
@@ -80,6 +91,7 @@ void info(const std::string& path, bool failures) {
     std::cout << "runs       " << s.rows << " in this file of " << s.run_count << " in the study: " << s.ok << " ok, " << s.flagged
               << " flagged, " << s.failed << " failed, " << s.not_run << " not run\n";
     const auto& p = s.provenance;
+    if (p.contains("reused_from")) std::cout << "reuse      " << reuse_line(p) << '\n';
     auto attr = [&](const char* key) { return p.contains(key) ? (p[key].is_string() ? p[key].get<std::string>() : p[key].dump()) : std::string("?"); };
     std::cout << "provenance " << attr("user") << "@" << attr("host") << ", " << attr("started_utc") << " .. " << attr("finished_utc")
               << ", " << attr("wall_s") << " s on " << attr("threads") << " threads, shard " << attr("shard") << '\n';

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "override_options.hpp"
 #include "sweep/study.hpp"
 #include "sweep/validate.hpp"
 
@@ -17,12 +18,13 @@ struct PlanArgs {
     bool force = false;
     bool strict = false;
     bool allow_ref_outside = false;
+    StudyOverrides overrides;
 };
 
 std::string cell(const json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
 
 void plan(const PlanArgs& args, Context& context) {
-    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
+    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside, .overrides = args.overrides});
     const auto model = resolve_model(study, context.registry);
     std::vector<ValidationWarning> warnings;
     const RunPlan run_plan = validate_study(study, *model, {.force = args.force, .warnings = &warnings});
@@ -106,6 +108,7 @@ void setup_plan(CLI::App& app, Context& context) {
     cmd->add_flag("--force", args->force, "allow more runs than the study's limit");
     cmd->add_flag("--strict", args->strict, "treat warnings (values outside the model's usual ranges) as errors");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
+    add_override_options(cmd, args->overrides);
     cmd->callback([args, &context] { plan(*args, context); });
 }
 
@@ -113,12 +116,14 @@ void setup_validate(CLI::App& app, Context& context) {
     auto study = std::make_shared<std::string>();
     auto outside = std::make_shared<bool>(false);
     auto strict = std::make_shared<bool>(false);
+    auto overrides = std::make_shared<StudyOverrides>();
     auto* cmd = app.add_subcommand("validate", "check a study against its model's parameters (exit 0 ok, 2 bad)");
     cmd->add_option("study", *study, "study file (JSON)")->required();
     cmd->add_flag("--allow-ref-outside", *outside, "let $ref read files outside the study's folder");
     cmd->add_flag("--strict", *strict, "treat warnings (values outside the model's usual ranges) as errors");
-    cmd->callback([study, outside, strict, &context] {
-        const Study s = load_study(*study, {.allow_ref_outside = *outside});
+    add_override_options(cmd, *overrides);
+    cmd->callback([study, outside, strict, overrides, &context] {
+        const Study s = load_study(*study, {.allow_ref_outside = *outside, .overrides = *overrides});
         const auto model = resolve_model(s, context.registry);
         std::vector<ValidationWarning> warnings;
         const RunPlan p = validate_study(s, *model, {.warnings = &warnings});

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include "cli.hpp"
+#include "override_options.hpp"
+#include "shell_quote.hpp"
 #include "printable.hpp"
 #include "progress.hpp"
 #include "sweep/study_run.hpp"
@@ -40,6 +42,9 @@ struct RunArgs {
     bool allow_ref_outside = false;
     std::string shard;
     double time_budget_s = 0.0;
+    std::vector<std::string> reuse;
+    bool reuse_failed = false;
+    StudyOverrides overrides;
 };
 
 // This process's peak resident memory (VmHWM) in MiB, or a negative value where /proc has none.
@@ -65,6 +70,9 @@ StudyRunRequest request_of(const RunArgs& args, const Context& context) {
     request.no_journal = args.no_journal;
     request.allow_ref_outside = args.allow_ref_outside;
     if (args.time_budget_s > 0) request.time_budget_s = args.time_budget_s;
+    request.reuse.assign(args.reuse.begin(), args.reuse.end());
+    request.reuse_failed = args.reuse_failed;
+    request.overrides = args.overrides;
     request.command_line = context.command_line;
     request.interrupt = &g_interrupted;
     return request;
@@ -81,11 +89,41 @@ int print_complete_already(const StudyRunOutcome& o) {
     return o.failed > 0 || o.flagged > 0 || o.not_run > 0 ? Exit::some_failed : Exit::ok;
 }
 
+// The arguments that make the same study and reuse again, for the --resume command printed.
+std::string same_study_arguments(const RunArgs& args) {
+    std::string text;
+    for (const auto& s : args.overrides.set) text += " --set " + shell_quote(s);
+    for (const auto& a : args.overrides.axis) text += " --axis " + shell_quote(a);
+    for (const auto& r : args.reuse) text += " --reuse " + shell_quote(r);
+    return text + (args.reuse_failed ? " --reuse-failed" : "");
+}
+
 int print_suspended(const StudyRunOutcome& o, const RunArgs& args) {
     std::cerr << "sweep: interrupted: " << o.safe << " of " << o.rows << " runs are safe in " << o.journal_folder.string()
               << "; continue with: sweep run " << args.study << (args.output.empty() ? "" : " -o " + args.output)
-              << (args.shard.empty() ? "" : " --shard " + args.shard) << " --resume\n";
+              << (args.shard.empty() ? "" : " --shard " + args.shard) << same_study_arguments(args) << " --resume\n";
     return Exit::interrupted;
+}
+
+// "3 computed, 12 reused from old.h5, 4 reused from more.h5"
+std::string reuse_counts(const StudyRunOutcome& o) {
+    std::string text = std::to_string(o.computed) + " computed";
+    for (const auto& s : o.reused) text += ", " + std::to_string(s.runs) + " reused from " + printable(s.path.string());
+    return text;
+}
+
+void print_reused(const ReuseReport& report, std::uint64_t rows) {
+    for (const auto& s : report.sources) {
+        if (!s.note.empty()) std::cerr << "sweep: " << printable(s.path.string()) << ": no run reused: " << printable(s.note) << '\n';
+    }
+    std::cerr << "sweep: reusing " << report.reused << " of " << rows << " runs";
+    const char* separator = ": ";
+    for (const auto& s : report.sources) {
+        if (s.runs == 0) continue;
+        std::cerr << separator << s.runs << " from " << printable(s.path.string());
+        separator = ", ";
+    }
+    std::cerr << '\n';
 }
 
 int print_finished(const StudyRunOutcome& o, const RunArgs& args) {
@@ -99,6 +137,7 @@ int print_finished(const StudyRunOutcome& o, const RunArgs& args) {
                   << o.failed << " failed, " << o.not_run << " not run in " << o.wall_s << " s on " << o.threads << " threads -> "
                   << printable(o.output.string()) << " (loading " << o.load_s << " s, validation " << o.validate_s
                   << " s, writing the results file " << o.assembly_s << " s; peak memory " << peak_memory_mib() << " MiB)\n";
+        if (!o.reused.empty()) std::cerr << "sweep: " << reuse_counts(o) << '\n';
     }
     if (o.interrupted) return Exit::interrupted;
     return incomplete ? Exit::some_failed : Exit::ok;
@@ -114,6 +153,9 @@ void run(const RunArgs& args, Context& context) {
     hooks.on_warnings = [&](const std::vector<ValidationWarning>& warnings) { report_warnings(warnings, args.strict); };
     hooks.on_resume = [&](std::uint64_t done, std::uint64_t rows) {
         if (!args.quiet) std::cerr << "sweep: resuming: " << done << " of " << rows << " runs are done already\n";
+    };
+    hooks.on_reused = [&](const ReuseReport& report, std::uint64_t rows) {
+        if (!args.quiet) print_reused(report, rows);
     };
     hooks.on_progress = [&](const Progress& p) { printer.update(p); };
     hooks.on_runs_finished = [&] {
@@ -144,6 +186,12 @@ void setup_run(CLI::App& app, Context& context) {
     cmd->add_flag("--strict", args->strict, "treat warnings (values outside the model's usual ranges) as errors");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
     cmd->add_flag("--no-journal", args->no_journal, "keep results in memory and write once at the end (not crash-safe)");
+    cmd->add_option("--reuse", args->reuse,
+                    "copy the runs of equal input (and model version) from this results file or folder of them; repeatable")
+        ->type_size(1)
+        ->allow_extra_args(false);
+    add_override_options(cmd, args->overrides);
+    cmd->add_flag("--reuse-failed", args->reuse_failed, "with --reuse: copy failed and flagged runs too (else they are run again)");
     cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)")
         ->check(CLI::PositiveNumber);
     cmd->callback([args, &context] { run(*args, context); });

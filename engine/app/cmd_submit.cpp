@@ -21,6 +21,7 @@
 
 #include "batch_scripts.hpp"
 #include "cli.hpp"
+#include "override_options.hpp"
 #include "shell_quote.hpp"
 #include "slurm_options.hpp"
 #include "subprocess.hpp"
@@ -43,7 +44,20 @@ struct SubmitArgs {
     unsigned cpus_per_task = 1;
     bool dry_run = false;
     bool allow_ref_outside = false;
+    StudyOverrides overrides;
+    std::vector<std::string> reuse;
+    bool reuse_failed = false;
 };
+
+// What each task's `sweep run` needs beyond the shard to run the same study and reuse the same files.
+std::vector<std::string> run_arguments(const SubmitArgs& args) {
+    std::vector<std::string> words;
+    for (const auto& s : args.overrides.set) words.insert(words.end(), {"--set", s});
+    for (const auto& a : args.overrides.axis) words.insert(words.end(), {"--axis", a});
+    for (const auto& r : args.reuse) words.insert(words.end(), {"--reuse", fs::absolute(r).string()});
+    if (args.reuse_failed) words.emplace_back("--reuse-failed");
+    return words;
+}
 
 std::string trim(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
@@ -110,7 +124,7 @@ void submit(const SubmitArgs& args, Context& context) {
     check_partition(args.partition);
     check_time_limit(args.time);
     check_cpus_per_task(args.cpus_per_task);
-    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside});
+    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside, .overrides = args.overrides});
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model);
     if (args.tasks == 0) throw InputError("--tasks", "expected a whole number of array tasks >= 1");
@@ -125,10 +139,17 @@ void submit(const SubmitArgs& args, Context& context) {
     }
     const fs::path dir = fs::path(out.string() + ".slurm");
     fs::create_directories(dir);
-    const BatchJob job{.job_name = slurm_job_name(study.name), .partition = args.partition, .time = args.time,
-                       .cpus_per_task = args.cpus_per_task, .tasks = tasks, .sweep = self_path(),
-                       .study = fs::absolute(args.study).string(), .scripts = dir.string(), .output = out.string(),
-                       .allow_ref_outside = args.allow_ref_outside};
+    const BatchJob job{.job_name = slurm_job_name(study.name),
+                       .partition = args.partition,
+                       .time = args.time,
+                       .cpus_per_task = args.cpus_per_task,
+                       .tasks = tasks,
+                       .sweep = self_path(),
+                       .study = fs::absolute(args.study).string(),
+                       .scripts = dir.string(),
+                       .output = out.string(),
+                       .allow_ref_outside = args.allow_ref_outside,
+                       .run_arguments = run_arguments(args)};
     write_script(dir / "array.sbatch", array_script(job));
     write_script(dir / "merge.sbatch", merge_script(job));
 
@@ -157,6 +178,11 @@ void setup_submit(CLI::App& app, Context& context) {
     cmd->add_option("-o,--output", args->output, "merged results file (default: the study's \"output\")");
     cmd->add_flag("--dry-run", args->dry_run, "write the scripts, submit nothing");
     cmd->add_flag("--allow-ref-outside", args->allow_ref_outside, "let $ref read files outside the study's folder");
+    add_override_options(cmd, args->overrides);
+    cmd->add_option("--reuse", args->reuse, "each task copies the runs of equal input from this results file or folder; repeatable")
+        ->type_size(1)
+        ->allow_extra_args(false);
+    cmd->add_flag("--reuse-failed", args->reuse_failed, "with --reuse: copy failed and flagged runs too");
     cmd->callback([args, &context] { submit(*args, context); });
 }
 

@@ -10,6 +10,7 @@
 #include "chunk_compressor.hpp"
 #include "columns.hpp"
 #include "layout.hpp"
+#include "run_inputs.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep {
@@ -354,6 +355,7 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
         targets.clear();
         runs.close();
         layout::write_tables(file, model, plan, selection);
+        run_inputs::write(file, study, model, plan, selection, options.threads);
         file.close();
     }
     atomic.commit();

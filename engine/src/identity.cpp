@@ -116,7 +116,9 @@ std::set<std::string> files_read(const Model& model, const RunPlan& plan) {
     return paths;
 }
 
-InputFile hash_file(const std::string& path) {
+}  // namespace
+
+InputFile hash_input_file(const std::string& path) {
     InputFile file{path, -1, ""};
     std::error_code ec;
     if (fs::is_directory(path, ec)) return file;
@@ -131,7 +133,19 @@ InputFile hash_file(const std::string& path) {
     return file;
 }
 
-}  // namespace
+struct RunFileFinder::Params {
+    std::vector<FileParam> list;
+};
+
+RunFileFinder::RunFileFinder(const Model& model) : params_(std::make_unique<Params>(Params{file_params(model)})) {}
+RunFileFinder::~RunFileFinder() = default;
+bool RunFileFinder::any() const noexcept { return !params_->list.empty(); }
+
+std::vector<std::string> RunFileFinder::files(const json& input) const {
+    std::set<std::string> paths;
+    for (const auto& p : params_->list) collect(input, p, 0, paths);
+    return {paths.begin(), paths.end()};
+}
 
 json run_deciding_part(const json& study_document) {
     json out = study_document;
@@ -166,7 +180,7 @@ RunIdentity run_identity(const Study& study, const Model& model, const RunPlan& 
     id.study = run_deciding_part(study.document);
     id.model = std::string(model.name());
     id.model_version = std::string(model.version());
-    for (const auto& path : files_read(model, plan)) id.inputs.push_back(hash_file(path));
+    for (const auto& path : files_read(model, plan)) id.inputs.push_back(hash_input_file(path));
     return id;
 }
 

@@ -5,6 +5,7 @@
 
 #include "columns.hpp"
 #include "layout.hpp"
+#include "run_inputs.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep {
@@ -197,6 +198,7 @@ void write_part(const fs::path& path, const StudyContext& context, std::vector<R
         if (study.want_series && !model.series().empty()) write_series(file, model, records);
         runs.close();
         if (fill_selection) layout::write_tables(file, model, plan, selection);
+        if (fill_selection) run_inputs::write(file, study, model, plan, selection, 1);
         file.close();
     }
     atomic.commit();

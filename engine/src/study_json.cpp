@@ -293,6 +293,11 @@ Axis parse_axis(const InputView& view, std::size_t index) {
 }  // namespace
 
 std::pair<fs::path, std::string> Study::locate(const std::string& pointer) const {
+    for (auto it = override_origins.rbegin(); it != override_origins.rend(); ++it) {  // the last override of a value wins
+        if (pointer.rfind(it->pointer, 0) == 0 && (pointer.size() == it->pointer.size() || pointer[it->pointer.size()] == '/')) {
+            return {it->argument, pointer.substr(it->pointer.size())};
+        }
+    }
     // The innermost $ref holding the pointer, unless the value is one of the overrides written
     // beside that $ref: then it belongs to the file citing it (an outer $ref, or the study).
     const RefOrigin* best = nullptr;
@@ -324,6 +329,7 @@ Study parse_study(const std::string& text, const fs::path& file, const StudyOpti
     const fs::path canonical = fs::weakly_canonical(file);
     RefContext refs{{canonical}, study.refs, canonical.parent_path(), options.allow_ref_outside};
     inline_refs(study.document, file, "", "", refs);
+    study.override_origins = apply_overrides(study.document, options.overrides);
     study.sha256 = sha256_hex(canonical_dump(study.document));
 
     try {

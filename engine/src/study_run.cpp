@@ -2,9 +2,14 @@
 // -> provenance. The command line only parses options and prints (engine/app/cmd_run.cpp).
 #include "sweep/study_run.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
 #include <optional>
 
+#include "layout.hpp"
 #include "sweep/error.hpp"
 #include "sweep/identity.hpp"
 #include "sweep/journal.hpp"
@@ -12,6 +17,7 @@
 #include "sweep/output_path.hpp"
 #include "sweep/provenance.hpp"
 #include "sweep/results.hpp"
+#include "sweep/reuse.hpp"
 #include "sweep/study.hpp"
 
 namespace sweep {
@@ -176,6 +182,73 @@ void open_sinks(RunSinks& sinks, RunnerOptions& options, const StudyRunRequest& 
     if (journal.done_count() > 0 && hooks.on_resume) hooks.on_resume(journal.done_count(), context.selection.rows());
 }
 
+// --reuse: the stored runs equal to this study's go to the sink before the runner starts, and
+// `skip` marks them done beside the journal's. Each session's counts are kept in the journal as
+// reuse-N.json, so that a resumed study still records where its runs came from.
+struct ReuseStep {
+    std::vector<bool> skip;
+    ReuseReport report;
+    std::vector<ReuseSource> total;  // this and earlier sessions, per file
+    std::uint64_t earlier = 0;       // runs reused by earlier sessions
+};
+
+void add_counts(std::vector<ReuseSource>& total, const std::vector<ReuseSource>& more) {
+    for (const auto& s : more) {
+        auto it = std::find_if(total.begin(), total.end(), [&](const ReuseSource& t) { return t.path == s.path; });
+        if (it == total.end())
+            total.push_back({s.path, s.runs, ""});
+        else
+            it->runs += s.runs;
+    }
+}
+
+std::vector<ReuseSource> earlier_reuse(const fs::path& folder) {
+    std::vector<ReuseSource> total;
+    std::vector<fs::path> notes;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        const auto name = entry.path().filename().string();
+        if (name.rfind("reuse-", 0) == 0 && entry.path().extension() == ".json") notes.push_back(entry.path());
+    }
+    std::sort(notes.begin(), notes.end());
+    for (const auto& note : notes) {
+        std::ifstream in(note);
+        const json list = json::parse(in, nullptr, false);
+        if (!list.is_array()) throw OutputError(note.string() + ": damaged journal note (not a JSON array)");
+        std::vector<ReuseSource> sources;
+        for (const auto& s : list) sources.push_back({s.value("file", std::string()), s.value("runs", std::uint64_t{0}), ""});
+        add_counts(total, sources);
+    }
+    return total;
+}
+
+void write_reuse_note(const Journal& journal, const std::vector<ReuseSource>& sources) {
+    char name[32];
+    std::snprintf(name, sizeof name, "reuse-%03zu.json", journal.sessions() - 1);
+    layout::AtomicFile atomic(journal.folder() / name);
+    {
+        std::ofstream out(atomic.temp());
+        out << reuse_provenance(sources) << '\n';
+        if (!out) throw OutputError((journal.folder() / name).string() + ": cannot write");
+    }
+    atomic.commit();
+}
+
+void reuse_stored_runs(ReuseStep& step, RunSinks& sinks, RunnerOptions& options, const StudyRunRequest& request, const StudyRunHooks& hooks,
+                       const StudyContext& context) {
+    step.skip = sinks.journal ? sinks.journal->done() : std::vector<bool>(context.selection.rows(), false);
+    if (sinks.journal) step.total = earlier_reuse(sinks.journal->folder());
+    for (const auto& s : step.total) step.earlier += s.runs;
+    if (request.reuse.empty()) return;
+    step.report = reuse_runs(context, {request.reuse, request.reuse_failed, request.threads, request.interrupt}, step.skip, options.sink);
+    if (sinks.batches) {
+        sinks.batches->flush();
+        write_reuse_note(*sinks.journal, step.report.sources);
+    }
+    add_counts(step.total, step.report.sources);
+    options.skip_rows = &step.skip;
+    if (hooks.on_reused) hooks.on_reused(step.report, context.selection.rows());
+}
+
 // Runs the study into the journal (or memory), then writes the results file; fills `outcome`.
 void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks, const StudyContext& context, const fs::path& out,
                       StudyRunOutcome& outcome) {
@@ -183,6 +256,8 @@ void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks
     json provenance = session_provenance(request, options);
     RunSinks sinks;
     open_sinks(sinks, options, request, hooks, out, context, provenance);
+    ReuseStep reuse;
+    reuse_stored_runs(reuse, sinks, options, request, hooks, context);
 
     const RunnerSummary summary = run_study(context.study, context.model, context.plan, options);
     if (hooks.on_runs_finished) hooks.on_runs_finished();
@@ -200,6 +275,13 @@ void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks
     provenance["wall_s"] = summary.wall_s;
     provenance["validate_s"] = outcome.validate_s;
     provenance["interrupted"] = summary.interrupted ? 1 : 0;
+    outcome.computed = (sinks.journal ? sinks.journal->done_count() - reuse.earlier : 0) + summary.ok + summary.failed + summary.flagged;
+    outcome.reused = reuse.total;
+    if (!reuse.total.empty()) {
+        provenance["computed"] = static_cast<std::int64_t>(outcome.computed);
+        provenance["reused"] = static_cast<std::int64_t>(reuse.earlier + reuse.report.reused);
+        provenance["reused_from"] = reuse_provenance(reuse.total);
+    }
     const auto assembly_started = Clock::now();
     if (!sinks.journal) {
         write_part(out, context, std::move(sinks.in_memory), provenance, true);
@@ -215,9 +297,9 @@ void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks
     // runs that failed or were flagged in an earlier session still are
     const std::uint64_t failed_before = sinks.journal ? sinks.journal->done_failed() : 0;
     const std::uint64_t flagged_before = sinks.journal ? sinks.journal->done_flagged() : 0;
-    outcome.failed = summary.failed + failed_before;
-    outcome.flagged = summary.flagged + flagged_before;
-    outcome.ok = summary.ok + summary.skipped - failed_before - flagged_before;
+    outcome.failed = summary.failed + failed_before + reuse.report.failed;
+    outcome.flagged = summary.flagged + flagged_before + reuse.report.flagged;
+    outcome.ok = summary.ok + summary.skipped - failed_before - flagged_before - reuse.report.failed - reuse.report.flagged;
     outcome.assembly_s = seconds_since(assembly_started);
 }
 
@@ -226,7 +308,7 @@ void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks
 StudyRunOutcome run_study_file(const StudyRunRequest& request, const Registry& registry, const StudyRunHooks& hooks) {
     const auto started = Clock::now();
     StudyRunOutcome outcome;
-    Study study = load_study(request.study, {.allow_ref_outside = request.allow_ref_outside});
+    Study study = load_study(request.study, {.allow_ref_outside = request.allow_ref_outside, .overrides = request.overrides});
     const auto model = resolve_model(study, registry);
     outcome.study_name = study.name;
     outcome.load_s = seconds_since(started);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -41,6 +42,23 @@ struct RunIdentity {
 };
 
 json run_deciding_part(const json& study_document);
+
+// The files one run's input names (the model's is_file parameters), as the model opens them.
+class RunFileFinder {
+public:
+    explicit RunFileFinder(const Model& model);
+    ~RunFileFinder();
+    RunFileFinder(const RunFileFinder&) = delete;
+    RunFileFinder& operator=(const RunFileFinder&) = delete;
+    bool any() const noexcept;                                // whether the model declares file parameters at all
+    std::vector<std::string> files(const json& input) const;  // sorted, each once
+
+private:
+    struct Params;
+    std::unique_ptr<Params> params_;
+};
+// Reads and hashes one file (size -1 and no sha256 when it cannot be read).
+InputFile hash_input_file(const std::string& path);
 std::vector<InputFile> input_files_from_json(const json& list);  // [{path, size, sha256}]
 
 // This study's identity: reads and hashes each distinct declared input file of every run once.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/axes.hpp"
+#include "sweep/overrides.hpp"
 
 namespace sweep {
 
@@ -41,6 +42,7 @@ struct Study {
     std::uint64_t max_output_bytes = 20'000'000'000;  // "limits": {"max_output_bytes": N}; --force overrides
 
     std::vector<RefOrigin> refs;
+    std::vector<OverrideOrigin> override_origins;  // values set by --set / --axis: errors there name the argument
 
     // The file and the pointer inside it for a pointer into `document` (follows $ref origins).
     std::pair<std::filesystem::path, std::string> locate(const std::string& pointer) const;
@@ -50,6 +52,7 @@ struct StudyOptions {
     // A $ref may not leave the study file's folder (and its subfolders) unless allowed: a study
     // from elsewhere must not make sweep read arbitrary files.
     bool allow_ref_outside = false;
+    StudyOverrides overrides;  // --set / --axis, applied once the $refs are inlined
 };
 
 // Reads and parses a study (JSON syntax, $ref, the study's own structure). Model-specific checks

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "sweep/registry.hpp"
+#include "sweep/overrides.hpp"
+#include "sweep/reuse.hpp"
 #include "sweep/runner.hpp"
 #include "sweep/validate.hpp"
 
@@ -28,6 +30,9 @@ struct StudyRunRequest {
     bool no_journal = false;
     bool allow_ref_outside = false;
     std::optional<double> time_budget_s;  // per run; else the study's, else the model's
+    std::vector<std::filesystem::path> reuse;  // results files (or folders of them) whose equal runs are copied
+    bool reuse_failed = false;                 // copy their failed and flagged runs too
+    StudyOverrides overrides;                  // --set / --axis
     std::string command_line;             // recorded in /provenance
     const std::atomic<bool>* interrupt = nullptr;  // set (by SIGINT) to stop taking new runs
 };
@@ -36,6 +41,7 @@ struct StudyRunRequest {
 struct StudyRunHooks {
     std::function<void(const std::vector<ValidationWarning>&)> on_warnings;  // may throw (--strict)
     std::function<void(std::uint64_t done, std::uint64_t rows)> on_resume;    // a journal holds runs done
+    std::function<void(const ReuseReport&, std::uint64_t rows)> on_reused;    // --reuse: what this session copies
     std::function<void(const Progress&)> on_progress;
     std::function<void()> on_runs_finished;  // the runner returned, before the results file is written
 };
@@ -57,6 +63,8 @@ struct StudyRunOutcome {
     std::uint64_t failed = 0;   // in this and earlier sessions
     std::uint64_t not_run = 0;
     std::uint64_t safe = 0;  // suspended: runs durable in the journal
+    std::uint64_t computed = 0;       // runs the model ran, in this and earlier sessions
+    std::vector<ReuseSource> reused;  // per file, runs copied in this and earlier sessions
     unsigned threads = 1;
     double load_s = 0.0;
     double validate_s = 0.0;
