@@ -33,7 +33,7 @@ add_library(sweep_engine STATIC
   src/h5.cpp src/h5_vet.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/journal.cpp src/h5_reader.cpp
   src/study_io.cpp src/sampling.cpp src/runner.cpp src/provenance.cpp
   src/identity.cpp src/output_lock.cpp src/output_path.cpp src/study_run.cpp
-  src/run_inputs.cpp src/stored_runs.cpp src/reuse.cpp src/overrides.cpp
+  src/run_inputs.cpp src/stored_runs.cpp src/reuse.cpp src/overrides.cpp src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(sweep_engine sweep_build_info)
 target_include_directories(sweep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -81,6 +81,7 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_import(app, context);
     setup_merge(app, context);
     setup_submit(app, context);
+    setup_compare(app, context);
     setup_plot(app, context);
     setup_model_commands(app, context);
 
