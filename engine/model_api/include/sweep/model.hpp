@@ -195,6 +195,10 @@ public:
     virtual ~Model() = default;
 
     virtual std::string_view name() const = 0;
+    // Bump it with any change of the numbers or outcomes (an output's value, a run that now fails,
+    // is flagged or succeeds, a default, a parameter or output added or removed): --resume, merge
+    // and `sweep run --reuse` trust stored runs of the same name and version to be what run()
+    // returns now (CONTRIBUTING.md, "When to bump Model::version()").
     virtual std::string_view version() const = 0;
     virtual std::string_view description() const = 0;  // one line: the report it ports
 
