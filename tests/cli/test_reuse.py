@@ -173,6 +173,17 @@ class RecomputeTest(TempDirTest):
         self.assertEqual((computed, reused), (6, 0))
         self.assertRegex(stderr, r"sweep: old.h5: no run reused: written by model dymol 0.0.1, this study runs model dymol \S+\n")
 
+    def test_series_are_copied_and_never_made_up(self):
+        with_series = copy.deepcopy(self.base)
+        with_series["outputs"] = {"series": True}
+        path = self.write(with_series, "series.json")
+        computed, reused, stderr = self.reused(path)  # old.h5 holds no series
+        self.assertEqual((computed, reused), (6, 0))
+        self.assertIn('sweep: old.h5: no run reused: holds no series, which this study stores ("outputs": {"series": true})\n', stderr)
+        self.sweep(["run", path, "-o", "old.h5", "--force", "-q"])
+        self.assertEqual(self.reused(path)[:2], (0, 6))  # series and all, equal to a fresh run
+        self.assertEqual(self.reused(self.old)[:2], (0, 6))  # a study without series takes the numbers only
+
     def test_a_missing_file_is_an_error(self):
         r = self.sweep(["run", self.old, "-o", "new.h5", "--reuse", "none.h5"], check=2)
         self.assertEqual(r.stderr, "sweep: --reuse: none.h5: no such file or folder\n")
