@@ -9,6 +9,7 @@
 #include "sweep/output_path.hpp"
 #include "sweep/provenance.hpp"
 #include "sweep/results.hpp"
+#include "sweep/reuse.hpp"
 #include "sweep/study_io.hpp"
 #include "sweep/validate.hpp"
 
@@ -72,6 +73,9 @@ void setup_merge(CLI::App& app, Context& context) {
         provenance["command_line"] = context.command_line;
         provenance["started_utc"] = utc_now_iso8601();
         provenance["merged_parts"] = static_cast<std::int64_t>(parts.size());
+        std::vector<json> part_provenance;  // the parts' --reuse counts, summed for sweep info
+        for (const auto& part : parts) part_provenance.push_back(read_summary(part).provenance);
+        sum_reuse_provenance(provenance, part_provenance);
         const auto report = assemble(parts, out, study, *model, plan, whole, provenance,
                                      {.allow_missing = false, .keep_part_provenance = true});
         if (!args->quiet) {

@@ -158,4 +158,31 @@ std::string reuse_provenance(const std::vector<ReuseSource>& sources) {
     return list.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
+void sum_reuse_provenance(json& merged, const std::vector<json>& part_provenances) {
+    std::vector<ReuseSource> total;
+    std::int64_t computed = 0, reused = 0;
+    bool any = false;
+    for (const auto& p : part_provenances) {
+        if (!p.contains("reused_from") || !p["reused_from"].is_string()) continue;
+        any = true;
+        computed += p.value("computed", std::int64_t{0});
+        reused += p.value("reused", std::int64_t{0});
+        const json list = json::parse(p["reused_from"].get<std::string>(), nullptr, false);
+        if (!list.is_array()) continue;
+        for (const auto& s : list) {
+            const fs::path file = s.value("file", std::string());
+            const auto runs = s.value("runs", std::uint64_t{0});
+            auto it = std::find_if(total.begin(), total.end(), [&](const ReuseSource& t) { return t.path == file; });
+            if (it == total.end())
+                total.push_back({file, runs, ""});
+            else
+                it->runs += runs;
+        }
+    }
+    if (!any) return;
+    merged["computed"] = computed;
+    merged["reused"] = reused;
+    merged["reused_from"] = reuse_provenance(total);
+}
+
 }  // namespace sweep

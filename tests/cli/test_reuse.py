@@ -195,6 +195,9 @@ class RecomputeTest(TempDirTest):
             self.sweep(["run", self.old, "-o", f"part{k}.h5", "--shard", f"{k}/2", "--reuse", "old", "-q"])
             self.assertEqual(attrs(self.path(f"part{k}.h5"))["reused"], 3)
         self.sweep(["merge", "merged.h5", "part0.h5", "part1.h5"])
+        p = attrs(self.path("merged.h5"))
+        self.assertEqual((p["computed"], p["reused"], json.loads(p["reused_from"])), (0, 6, [{"file": "old/a.h5", "runs": 6}]))
+        self.assertIn("reuse      0 computed, 6 reused from old/a.h5\n", self.sweep(["info", "merged.h5"]).stdout)
         self.sweep(["run", self.old, "-o", "fresh.h5", "-q"])
         self.assertEqual(contents(self.path("merged.h5")), contents(self.path("fresh.h5")))
 

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "sweep/results.hpp"
 
 namespace sweep {
@@ -47,5 +49,8 @@ ReuseReport reuse_runs(const StudyContext& context, const ReuseRequest& request,
 
 // The provenance of reuse, as /provenance stores it: reused_from = [{"file": F, "runs": N}, ...].
 std::string reuse_provenance(const std::vector<ReuseSource>& sources);
+// Sums the parts' computed, reused and reused_from (per file) into a merge's provenance; adds
+// nothing when no part reused a run.
+void sum_reuse_provenance(nlohmann::json& merged, const std::vector<nlohmann::json>& part_provenances);
 
 }  // namespace sweep
