@@ -45,7 +45,7 @@ add_subdirectory(engine)
 
 # Each model is a library under models/<name>/ (sweep_add_model) that only sees the model interface
 # (sweep_model_api). A model listed but missing is an error, not a smaller build.
-set(SWEEP_MODELS "train;dymol;obstacle" CACHE STRING "Models to build (a subset speeds up work on one model)")
+set(SWEEP_MODELS "train;dymol;obstacle;analytic" CACHE STRING "Models to build (a subset speeds up work on one model)")
 foreach(model IN LISTS SWEEP_MODELS)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/${model}/CMakeLists.txt)
     message(FATAL_ERROR "SWEEP_MODELS names \"${model}\" but models/${model}/CMakeLists.txt does not exist")

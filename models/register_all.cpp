@@ -9,6 +9,9 @@
 #if SWEEP_HAVE_OBSTACLE
 #include "models/obstacle/plugin.hpp"
 #endif
+#if SWEEP_HAVE_ANALYTIC
+#include "models/analytic/plugin.hpp"
+#endif
 
 namespace sweep::models {
 
@@ -22,6 +25,10 @@ std::vector<std::shared_ptr<const Model>> all_models() {
 #endif
 #if SWEEP_HAVE_TRAIN
     models.push_back(make_train_model());
+#endif
+#if SWEEP_HAVE_ANALYTIC
+    models.push_back(make_ishigami_model());
+    models.push_back(make_sobol_g_model());
 #endif
     return models;
 }
