@@ -31,7 +31,8 @@ add_custom_target(sweep_build_info
 add_library(sweep_engine STATIC
   src/json_path.cpp src/axes.cpp src/study_json.cpp src/json_limits.cpp src/hash.cpp src/validate.cpp
   src/h5.cpp src/h5_vet.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/journal.cpp src/h5_reader.cpp
-  src/study_io.cpp src/sampling.cpp src/runner.cpp src/provenance.cpp
+  src/study_io.cpp src/sampling.cpp src/design.cpp src/design_json.cpp src/sobol_indices.cpp src/morris_effects.cpp
+  src/runs_reader.cpp src/analysis.cpp src/analysis_writer.cpp src/summary.cpp src/runner.cpp src/provenance.cpp
   src/identity.cpp src/output_lock.cpp src/output_path.cpp src/study_run.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(sweep_engine sweep_build_info)

@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Plot a sweep results file (HDF5) as PNG; `sweep plot` runs this script.
 
-    plot.py OUT.h5 [--kind nrmm|impact|dlc|series] [-o DIR] [--run-id N] [--series NAME]
+    plot.py OUT.h5 [--kind nrmm|impact|dlc|series|sensitivity] [-o DIR] [--run-id N] [--series NAME]
 
   nrmm    obstacle: heat maps of CLRMIN and FOOMAX over height x approach angle, one panel per width
   impact  train: peak impacted-coupler force vs impact speed, one line per consist (x impacted end)
   dlc     dymol: dynamic load coefficient vs speed, one line per crossing geometry
   series  any model: the /series history NAME of one run, against the model's time or distance
+  sensitivity  any model: the Sobol' or Morris indices `sweep analyze` wrote (plot_sensitivity.py)
 
 Without --kind the kind follows the file's model. PNGs go to DIR (default: next to the results
 file); the paths written are printed, one a line. Bad input: `sweep: ...` on stderr, exit 2.
@@ -22,9 +23,10 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_sensitivity  # noqa: E402
 import sweep_results  # noqa: E402
 
-KINDS = {"nrmm": "obstacle", "impact": "train", "dlc": "dymol", "series": None}
+KINDS = {"nrmm": "obstacle", "impact": "train", "dlc": "dymol", "series": None, "sensitivity": None}
 DEFAULT_KIND = {model: kind for kind, model in KINDS.items() if model}
 # The model's own abscissa for a history, in order of preference (time first, then distance).
 X_SERIES = ["time_s", "print_time_s", "distance_in", "cg_x_in"]
@@ -101,7 +103,21 @@ def save(fig, out_dir, name, description):
 
 # ---- the results file ---------------------------------------------------------------------------
 
+def output_dir(args):
+    out_dir = args.output_dir or os.path.dirname(os.path.abspath(args.results))
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as e:
+        raise PlotError(f"{out_dir}: cannot create the output folder ({e.strerror})") from None
+    return out_dir
+
+
 def open_results(path):
+    open_results_file(path)
+    return sweep_results.load(path)
+
+
+def open_results_file(path):
     if os.path.isdir(path):
         raise PlotError(f"{path}: is a folder, not a results file (a journal of a study still running? see sweep info)")
     if os.path.isfile(path) and not h5py.is_hdf5(path):
@@ -113,7 +129,6 @@ def open_results(path):
     except OSError as e:
         reason = "no such file" if not os.path.exists(path) else str(e).split("(")[0].strip()
         raise PlotError(f"{path}: cannot open the results file ({reason})") from None
-    return sweep_results.load(path)
 
 
 def require(df, path, kind, columns):
@@ -471,7 +486,12 @@ def main(argv):
     parser.add_argument("--series")
     args = parser.parse_args(argv)
     if args.kind is not None and args.kind not in KINDS:
-        raise PlotError(f"--kind: unknown plot kind \"{args.kind}\" (expected nrmm, impact, dlc or series)")
+        raise PlotError(f"--kind: unknown plot kind \"{args.kind}\" (expected nrmm, impact, dlc, series or sensitivity)")
+    if args.kind == "sensitivity":  # reads /analysis only: no table of the runs
+        open_results_file(args.results)
+        out_dir = output_dir(args)
+        plot_sensitivity.plot(args.results, out_dir, os.path.splitext(os.path.basename(args.results))[0], PlotError)
+        return 0
     df = open_results(args.results)
     model = df.attrs["model"]
     kind = args.kind or DEFAULT_KIND.get(model)
@@ -479,11 +499,7 @@ def main(argv):
         raise PlotError(f"{args.results}: no default plot for model {model} (use --kind series --series NAME)")
     if KINDS[kind] and KINDS[kind] != model:
         raise PlotError(f"{args.results}: --kind {kind} plots {KINDS[kind]} results; this file is from model {model}")
-    out_dir = args.output_dir or os.path.dirname(os.path.abspath(args.results))
-    try:
-        os.makedirs(out_dir, exist_ok=True)
-    except OSError as e:
-        raise PlotError(f"{out_dir}: cannot create the output folder ({e.strerror})") from None
+    out_dir = output_dir(args)
     stem = os.path.splitext(os.path.basename(args.results))[0]
     if kind == "nrmm":
         plot_nrmm(df, args.results, out_dir, stem)

@@ -40,6 +40,8 @@ void setup_import(CLI::App& app, Context& context);
 void setup_merge(CLI::App& app, Context& context);
 void setup_submit(CLI::App& app, Context& context);
 void setup_plot(CLI::App& app, Context& context);
+void setup_analyze(CLI::App& app, Context& context);
+void setup_summarize(CLI::App& app, Context& context);
 void setup_model_commands(CLI::App& app, Context& context);
 
 // The validator's warnings on stderr ("sweep: FILE: POINTER: warning: ..."), whatever --quiet says;

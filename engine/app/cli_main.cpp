@@ -82,6 +82,8 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_merge(app, context);
     setup_submit(app, context);
     setup_plot(app, context);
+    setup_analyze(app, context);
+    setup_summarize(app, context);
     setup_model_commands(app, context);
 
     try {

@@ -1,4 +1,4 @@
-// sweep plot OUT.h5 [--kind nrmm|impact|dlc|series] [-o DIR] [--run-id N] [--series NAME]:
+// sweep plot OUT.h5 [--kind nrmm|impact|dlc|series|sensitivity] [-o DIR] [--run-id N] [--series NAME]:
 // renders PNG plots with scripts/plot.py under Debian's python3 (matplotlib, h5py). plot.py owns the
 // checks of the results file and the kind, so `plot.py` run by hand says the same as `sweep plot`.
 #include <sys/wait.h>
@@ -57,7 +57,8 @@ void setup_plot(CLI::App& app, Context& context) {
     cmd->add_option("results", args->results, "the results file (OUT.h5)")->required();
     cmd->add_option("--kind", args->kind,
                     "nrmm (obstacle table heat maps), impact (train coupler force vs speed), dlc (DYMOL load "
-                    "coefficient vs speed) or series (one run's history); default: from the file's model");
+                    "coefficient vs speed), series (one run's history) or sensitivity (the indices of sweep analyze); "
+                    "default: from the file's model");
     cmd->add_option("-o,--output-dir", args->output_dir, "folder for the PNG files (default: next to the results file)");
     cmd->add_option("--run-id", args->run_id, "run whose history --kind series plots (default: the first ok run)");
     cmd->add_option("--series", args->series, "the /series name --kind series plots");

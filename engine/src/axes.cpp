@@ -9,7 +9,7 @@
 
 namespace sweep {
 
-std::string_view to_string(Axis::Kind kind) {
+std::string_view Axis::to_string_kind(Kind kind) {
     switch (kind) {
     case Axis::Kind::values: return "values";
     case Axis::Kind::range: return "range";
@@ -17,6 +17,8 @@ std::string_view to_string(Axis::Kind kind) {
     case Axis::Kind::zip: return "zip";
     case Axis::Kind::cases: return "cases";
     case Axis::Kind::sample: return "sample";
+    case Axis::Kind::saltelli: return "saltelli";
+    case Axis::Kind::morris: return "morris";
     }
     return "values";
 }
@@ -35,7 +37,7 @@ void Axis::apply(std::size_t index, json& input) const {
 }
 
 bool Axis::numeric_single_param() const {
-    if (kind == Kind::cases || kind == Kind::zip || kind == Kind::sample || params.size() != 1) return false;
+    if (kind == Kind::cases || kind == Kind::zip || sampled() || params.size() != 1) return false;
     for (const auto& v : params.front().values) {
         if (!v.is_number()) return false;
     }

@@ -7,6 +7,27 @@
 
 namespace sweep::columns {
 
+namespace {
+
+// design.block and design.matrix: which block of a saltelli or morris design a run is in and its
+// place there (sweep/design.hpp), derived from the axis index like a case column.
+void add_design_columns(const Axis& axis, std::size_t a, std::vector<Spec>& specs) {
+    std::string order;
+    for (std::size_t d = 0; d < axis.design->dimensions(); ++d) order += (d ? ", " : "") + std::to_string(d + 1) + " " + axis.design->params[d];
+    const bool saltelli = axis.kind == Axis::Kind::saltelli;
+    Spec block{"design.block", h5::Type::i64, Source::case_index, "1", "design",
+               saltelli ? "Saltelli block j of " + axis.pointer + ": the rows of sample j of A and B" : "Morris trajectory of " + axis.pointer};
+    Spec matrix{"design.matrix", h5::Type::str, Source::case_label, "", "design",
+                saltelli ? "A, B, AB_i (A with input i from B) or BA_i (B with input i from A); inputs: " + order
+                         : "base (the trajectory's start) or move_i (input i moved by delta from the previous row); inputs: " + order};
+    block.axis = a;
+    matrix.axis = a;
+    specs.push_back(block);
+    specs.push_back(matrix);
+}
+
+}  // namespace
+
 std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
     std::vector<Spec> specs = {
         {"run_id", h5::Type::i64, Source::run_id, "1", "id", "index of the run in the study (first axis slowest)"},
@@ -38,6 +59,7 @@ std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
             c.param = p;
             specs.push_back(c);
         }
+        if (axis.design) add_design_columns(axis, a, specs);
     }
     for (std::uint32_t o = 0; o < model.outputs().size(); ++o) {
         if (!model.outputs()[o].indexed) specs.push_back(output(model, o, -1));
@@ -76,7 +98,11 @@ std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const s
 std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
     std::vector<std::int64_t> out;
     out.reserve(run_ids.size());
-    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(plan.index(id, spec.axis)));
+    const auto& design = plan.axes()[spec.axis].design;
+    for (auto id : run_ids) {
+        const auto k = plan.index(id, spec.axis);
+        out.push_back(static_cast<std::int64_t>(design ? design->block(k) : k));
+    }
     return out;
 }
 
@@ -87,7 +113,7 @@ std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, co
     for (auto id : run_ids) {
         const auto k = plan.index(id, spec.axis);
         if (spec.source == Source::case_label) {
-            out.push_back(axis.case_labels[k]);
+            out.push_back(axis.design ? axis.design->matrix(k) : axis.case_labels[k]);
         } else {
             const auto& v = axis.params[spec.param].values[k];
             out.push_back(v.is_string() ? v.get<std::string>() : canonical_dump(v));

@@ -116,6 +116,16 @@ File File::open_read(const std::string& path) {
     return file;
 }
 
+File File::open_write(const std::string& path) {
+    silence_errors();
+    File file;
+    file.path_ = path;
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (id < 0) throw OutputError(path + ": cannot open the HDF5 file for writing (read-only, missing or not HDF5)");
+    file.handle_ = Handle(id, H5Fclose, "opening " + path);
+    return file;
+}
+
 Handle create_group(hid_t parent, const std::string& name, const std::string& file) {
     return Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
                   file + ": creating group " + name);

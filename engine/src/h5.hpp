@@ -51,6 +51,9 @@ class File {
 public:
     static File create(const std::string& path, Build build = Build::on_disk);  // truncates
     static File open_read(const std::string& path);
+    // Read-write, for amending a complete file in place (sweep analyze writes /analysis into a
+    // copy it then renames): the caller holds the output lock. No damage check of its own.
+    static File open_write(const std::string& path);
     const std::string& path() const noexcept { return path_; }
     hid_t id() const noexcept { return handle_.id(); }
     void close();  // an error here (the in-memory image is written now) names the file

@@ -15,18 +15,14 @@ std::uint64_t splitmix64(std::uint64_t x) {
     return x ^ (x >> 31);
 }
 
-// A U[0,1) number that is a pure function of (seed, stream, index): 53 random bits.
-double unit(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-    const std::uint64_t key = splitmix64(splitmix64(seed) ^ splitmix64(stream + 0x632be59bd9b4e019ULL)) + index;
-    return static_cast<double>(splitmix64(key) >> 11) * 0x1.0p-53;
-}
+double unit(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) { return counter_uniform(seed, stream, index); }
 
-// Joe & Kuo, new-joe-kuo-6.21201, dimensions 2..10: degree s, coefficients a, initial m_1..m_s.
+// Joe & Kuo, new-joe-kuo-6.21201, dimensions 2..32: degree s, coefficients a, initial m_1..m_s.
 struct Direction {
     unsigned s, a;
-    std::array<std::uint32_t, 5> m;
+    std::array<std::uint32_t, 7> m;
 };
-constexpr std::array<Direction, 9> joe_kuo = {{
+constexpr std::array<Direction, sobol_max_dimensions - 1> joe_kuo = {{
     {1, 0, {1}},
     {2, 1, {1, 3}},
     {3, 1, {1, 3, 1}},
@@ -36,6 +32,28 @@ constexpr std::array<Direction, 9> joe_kuo = {{
     {5, 2, {1, 1, 5, 5, 17}},
     {5, 4, {1, 1, 5, 5, 5}},
     {5, 7, {1, 1, 7, 11, 19}},
+    {5, 11, {1, 1, 5, 1, 1}},
+    {5, 13, {1, 1, 1, 3, 11}},
+    {5, 14, {1, 3, 5, 5, 31}},
+    {6, 1, {1, 3, 3, 9, 7, 49}},
+    {6, 13, {1, 1, 1, 15, 21, 21}},
+    {6, 16, {1, 3, 1, 13, 27, 49}},
+    {6, 19, {1, 1, 1, 15, 7, 5}},
+    {6, 22, {1, 3, 1, 15, 13, 25}},
+    {6, 25, {1, 1, 5, 5, 19, 61}},
+    {7, 1, {1, 3, 7, 11, 23, 15, 103}},
+    {7, 4, {1, 3, 7, 13, 13, 15, 69}},
+    {7, 7, {1, 1, 3, 13, 7, 35, 63}},
+    {7, 8, {1, 3, 5, 9, 1, 25, 53}},
+    {7, 14, {1, 3, 1, 13, 9, 35, 107}},
+    {7, 19, {1, 3, 1, 5, 27, 61, 31}},
+    {7, 21, {1, 1, 5, 11, 19, 41, 61}},
+    {7, 28, {1, 3, 5, 3, 3, 13, 69}},
+    {7, 31, {1, 1, 7, 13, 1, 19, 1}},
+    {7, 32, {1, 3, 7, 5, 13, 19, 59}},
+    {7, 37, {1, 1, 3, 9, 25, 29, 41}},
+    {7, 41, {1, 3, 5, 13, 23, 1, 55}},
+    {7, 42, {1, 3, 7, 3, 13, 59, 17}},
 }};
 
 std::array<std::uint32_t, 33> direction_numbers(std::size_t dimension) {
@@ -60,7 +78,18 @@ std::array<std::uint32_t, 33> direction_numbers(std::size_t dimension) {
 
 }  // namespace
 
-double sobol_point(std::uint64_t n, std::size_t dimension) {
+std::uint64_t counter_bits(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
+    const std::uint64_t key = splitmix64(splitmix64(seed) ^ splitmix64(stream + 0x632be59bd9b4e019ULL)) + index;
+    return splitmix64(key);
+}
+
+double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
+    return static_cast<double>(counter_bits(seed, stream, index) >> 11) * 0x1.0p-53;
+}
+
+double sobol_point(std::uint64_t n, std::size_t dimension) { return static_cast<double>(sobol_bits(n, dimension)) * 0x1.0p-32; }
+
+std::uint32_t sobol_bits(std::uint64_t n, std::size_t dimension) {
     if (dimension >= sobol_max_dimensions) throw std::out_of_range("Sobol' dimension past the table");
     const auto v = direction_numbers(dimension);
     // x_n is the XOR of the direction numbers picked by the bits of n's Gray code.
@@ -69,7 +98,7 @@ double sobol_point(std::uint64_t n, std::size_t dimension) {
     for (unsigned bit = 0; bit < 32; ++bit) {
         if ((gray >> bit) & 1u) x ^= v[bit + 1];
     }
-    return static_cast<double>(x) * 0x1.0p-32;
+    return x;
 }
 
 std::vector<std::vector<double>> unit_samples(SampleMethod method, std::size_t n, std::size_t dimensions, std::uint64_t seed) {

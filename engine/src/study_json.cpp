@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "design_json.hpp"
 #include "json_limits.hpp"
 #include "sweep/error.hpp"
 #include "sweep/hash.hpp"
@@ -219,7 +220,7 @@ std::vector<AxisParam> sample_params(const InputView& spec) {
 Axis parse_axis(const InputView& view, std::size_t index) {
     Axis axis;
     axis.pointer = view.pointer();
-    if (!view.json().is_object()) view.fail("expected an axis object ({\"param\", \"values\"|\"range\"|\"linspace\"}, {\"zip\"}, {\"cases\"} or {\"sample\"})");
+    if (!view.json().is_object()) view.fail("expected an axis object ({\"param\", \"values\"|\"range\"|\"linspace\"}, {\"zip\"}, {\"cases\"}, {\"sample\"}, {\"saltelli\"} or {\"morris\"})");
     const auto& j = view.json();
     if (j.contains("param")) {
         view.only({"param", "values", "range", "linspace"});
@@ -278,14 +279,19 @@ Axis parse_axis(const InputView& view, std::size_t index) {
         view.only({"sample"});
         axis.kind = Axis::Kind::sample;
         axis.params = sample_params(view.object("sample"));
+    } else if (j.contains("saltelli") || j.contains("morris")) {
+        const bool saltelli = j.contains("saltelli");
+        view.only({saltelli ? "saltelli" : "morris"});
+        return parse_design_axis(view.object(saltelli ? "saltelli" : "morris"),
+                                 saltelli ? AxisDesign::Method::saltelli : AxisDesign::Method::morris, view.pointer());
     } else {
         std::vector<std::string> keys;
         for (const auto& [key, unused] : j.items()) keys.push_back(key);
         std::string hint;
         for (const auto& key : keys) {
-            if (auto guess = did_you_mean(key, {"param", "zip", "cases", "sample"})) hint = " (did you mean \"" + *guess + "\"?)";
+            if (auto guess = did_you_mean(key, {"param", "zip", "cases", "sample", "saltelli", "morris"})) hint = " (did you mean \"" + *guess + "\"?)";
         }
-        view.fail("expected \"param\", \"zip\", \"cases\" or \"sample\"" + hint);
+        view.fail("expected \"param\", \"zip\", \"cases\", \"sample\", \"saltelli\" or \"morris\"" + hint);
     }
     return axis;
 }
@@ -358,6 +364,9 @@ Study parse_study(const std::string& text, const fs::path& file, const StudyOpti
                         throw InputError(axis.pointer, "parameter \"" + param.path.text() + "\" is already swept by " + it->second +
                                                            " (expected each parameter on one axis; use zip to vary two together)");
                     }
+                }
+                if (axis.design && !swept.emplace("design.block", axis.pointer).second) {
+                    throw InputError(axis.pointer, "a study has at most one saltelli or morris axis (the first is " + swept["design.block"] + ")");
                 }
                 if (axis.kind == Axis::Kind::cases && !swept.emplace(axis.case_column, axis.pointer).second) {
                     throw InputError(axis.pointer + "/name", "column name \"" + axis.case_column + "\" is already used");

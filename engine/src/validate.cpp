@@ -177,10 +177,10 @@ std::string rebase(const std::string& input_pointer, const Axis* axis, std::size
                 if (input_pointer.rfind(p, 0) == 0 && (input_pointer.size() == p.size() || input_pointer[p.size()] == '/')) {
                     const std::string where = axis->kind == Axis::Kind::zip
                                                   ? axis->pointer + "/zip/" + escape_pointer_token(param.path.text())
-                                              : axis->kind == Axis::Kind::sample
-                                                  ? axis->pointer + "/sample/params/" + escape_pointer_token(param.path.text())
+                                              : axis->sampled()
+                                                  ? axis->params_pointer() + "/" + escape_pointer_token(param.path.text())
                                                   : axis->pointer + "/values";
-                    if (axis->kind == Axis::Kind::sample) return where;
+                    if (axis->sampled()) return where;
                     return where + "/" + std::to_string(k) + input_pointer.substr(p.size());
                 }
             }
@@ -251,7 +251,7 @@ void check_in_parallel(unsigned threads, std::size_t n, Chunk&& chunk) {
 
 std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan) {
     std::uint64_t columns = 4;  // run_id, point_hash, status, wall_s
-    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
+    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size() + (axis.design ? 2 : 0);
     for (const auto& decl : model.outputs()) columns += decl.indexed ? 8 : 1;  // a guess of 8 per indexed family
     return plan.run_count() * columns * 8 + 64 * 1024;
 }
@@ -292,15 +292,15 @@ void check_declared(const Declarations& decls, const Study& study, UsualRangeNot
             const bool known = decls.exact(pattern) || decls.has_children(pattern) || decls.open_ancestor(pattern);
             const std::string where = axis.kind == Axis::Kind::zip
                                           ? axis.pointer + "/zip/" + escape_pointer_token(param.path.text())
-                                      : axis.kind == Axis::Kind::sample
-                                          ? axis.pointer + "/sample/params/" + escape_pointer_token(param.path.text())
+                                      : axis.sampled()
+                                          ? axis.params_pointer() + "/" + escape_pointer_token(param.path.text())
                                           : axis.pointer + "/param";
             if (!known) throw InputError(where, decls.unknown_message(param.path.text(), pattern));
             const std::string values_at = axis.kind == Axis::Kind::zip ? where : axis.pointer + "/values";
             for (std::size_t k = 0; k < param.values.size(); ++k) {
                 // a sampled value has no place of its own in the file: point at its [low, high]
                 walk(decls, param.values[k], pattern, param.path.text(),
-                     axis.kind == Axis::Kind::sample ? where : values_at + "/" + std::to_string(k), &notes);
+                     axis.sampled() ? where : values_at + "/" + std::to_string(k), &notes);
             }
         }
     }

@@ -227,7 +227,7 @@ class Plots(unittest.TestCase):
         stored = ("cg_x_in, cg_z_in, clearance_in, fsum_lb, normal_force_front_lb, normal_force_rear_lb, "
                   "normal_force_trailer_lb, pitch_rad, traction_coefficient")
         self.assert_refused([nrmm, "--kind", "heat"],
-                            'sweep: --kind: unknown plot kind "heat" (expected nrmm, impact, dlc or series)')
+                            'sweep: --kind: unknown plot kind "heat" (expected nrmm, impact, dlc, series or sensitivity)')
         self.assert_refused([series, "--kind", "series", "--series", "speed"],
                             f"sweep: {series}: no series 'speed' (stored: {stored})")
         self.assert_refused([nrmm, "--kind", "series", "--series", "clearance_in"],

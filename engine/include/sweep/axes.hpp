@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sweep/design.hpp"
 #include "sweep/json_path.hpp"
 
 namespace sweep {
@@ -41,7 +42,7 @@ struct AxisParam {
 };
 
 struct Axis {
-    enum class Kind { values, range, linspace, zip, cases, sample };
+    enum class Kind { values, range, linspace, zip, cases, sample, saltelli, morris };
 
     Kind kind = Kind::values;
     std::string pointer;             // where it is in the study, e.g. "/axes/2"
@@ -49,14 +50,20 @@ struct Axis {
     std::vector<json> cases;         // cases: partial inputs merged into the run input
     std::string case_column;         // cases: name of the case-index column ("case" unless named)
     std::vector<std::string> case_labels;  // cases: optional label per case
+    std::shared_ptr<const AxisDesign> design;  // saltelli and morris: the blocks and matrices of the runs
 
     std::size_t size() const;
     void apply(std::size_t index, json& input) const;  // writes this axis's values for `index`
     // Whether every value is a number (for /tables dimension scales).
     bool numeric_single_param() const;
+    // sample, saltelli, morris: values drawn rather than written; each parameter's only place in the
+    // study is its [low, high] under params_pointer().
+    bool sampled() const { return kind == Kind::sample || kind == Kind::saltelli || kind == Kind::morris; }
+    std::string params_pointer() const { return pointer + "/" + std::string(to_string_kind(kind)) + "/params"; }
+    static std::string_view to_string_kind(Kind kind);
 };
 
-std::string_view to_string(Axis::Kind kind);
+inline std::string_view to_string(Axis::Kind kind) { return Axis::to_string_kind(kind); }
 
 class RunPlan {
 public:
