@@ -1,5 +1,6 @@
 // sweep analyze sobol|morris OUT.h5 --output NAME [--output ...] [--bootstrap B] [--seed S]
 //   [--confidence C] [--failed drop|refuse] [--format table|json|csv] [--no-write]
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -66,10 +67,12 @@ void print_table(const AnalysisReport& r, const OutputAnalysis& o) {
     }
     std::cout << "; " << pct << " % intervals from " << r.bootstrap.replicates << " bootstrap replicates\n";
     const auto cell = [](const Interval& i) { return fixed4(i.estimate) + " [" + fixed4(i.low) + ", " + fixed4(i.high) + "]"; };
+    int width = 5;
+    for (const auto& name : r.inputs) width = std::max(width, static_cast<int>(printable(name).size()));
     if (r.method == "sobol") {
-        std::printf("  %-28s %-28s %-28s\n", "input", "S1", "ST");
+        std::printf("  %-*s  %-26s %-26s\n", width, "input", "S1", "ST");
         for (std::size_t i = 0; i < r.inputs.size(); ++i) {
-            std::printf("  %-28s %-28s %-28s\n", printable(r.inputs[i]).c_str(), cell(o.sobol.first[i]).c_str(),
+            std::printf("  %-*s  %-26s %-26s\n", width, printable(r.inputs[i]).c_str(), cell(o.sobol.first[i]).c_str(),
                         cell(o.sobol.total[i]).c_str());
         }
         for (std::size_t i = 0; r.second_order && i < r.inputs.size(); ++i) {
@@ -79,9 +82,9 @@ void print_table(const AnalysisReport& r, const OutputAnalysis& o) {
             }
         }
     } else {
-        std::printf("  %-28s %-28s %-28s %s\n", "input", "mu*", "mu", "sigma");
+        std::printf("  %-*s  %-26s %-26s %s\n", width, "input", "mu*", "mu", "sigma");
         for (std::size_t i = 0; i < r.inputs.size(); ++i) {
-            std::printf("  %-28s %-28s %-28s %.4g\n", printable(r.inputs[i]).c_str(), cell(o.morris.mu_star[i]).c_str(),
+            std::printf("  %-*s  %-26s %-26s %.4g\n", width, printable(r.inputs[i]).c_str(), cell(o.morris.mu_star[i]).c_str(),
                         cell(o.morris.mu[i]).c_str(), o.morris.sigma[i]);
         }
     }

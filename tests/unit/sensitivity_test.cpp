@@ -166,8 +166,12 @@ TEST(Design, SaltelliRowsShareTheirColumnsAsTheMatricesSay) {
                 EXPECT_EQ(u[d][a + 1 + i], d == i ? u[d][b] : u[d][a]);  // AB_i: A with column i from B
                 EXPECT_EQ(u[d][a + 4 + i], d == i ? u[d][a] : u[d][b]);  // BA_i: B with column i from A
             }
-            EXPECT_NE(u[i][a], u[i][b]);
         }
+        // Point 1 of the plain sequence is 0.5 in every dimension: block 0 has A = B (and adds
+        // nothing to the numerators); every later block's A and B differ somewhere.
+        bool differ = false;
+        for (std::size_t d = 0; d < 3; ++d) differ = differ || u[d][a] != u[d][b];
+        EXPECT_EQ(differ, j > 0) << j;
         EXPECT_EQ(design.block(a + 5), j);
     }
     // A and B are points 1.. of the Sobol' sequence in dimensions 0-2 and 3-5
