@@ -9,7 +9,8 @@ with every statistic (percentiles take extra passes), by design.matrix when the 
 analyze sobol|morris when its study has a saltelli or morris axis. The peak is ru_maxrss of the
 process and its children as os.wait4 reports it, the child started with posix_spawn so that none
 of Python's pages are counted; it includes the forked damage check every results-file reader runs
-first (h5_vet.cpp), which reads the whole file once.
+first (h5_vet.cpp), which reads the whole file once. The note gives the command's own peak (its
+VmHWM, polled), which is what the streaming keeps flat.
 
 Run as a script it writes an Ishigami Saltelli study of --runs runs (default 10^6), runs it, and
 measures it: the figure of the README's "Performance" section.
@@ -27,17 +28,35 @@ import h5py
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _own_peak_mb(pid):
+    """VmHWM of a running process (its own high-water mark, children excluded), or None."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return None
+
+
 def _measure(cmd):
-    """(wall s, peak RSS MB, exit code, stderr tail) of one command."""
+    """(wall s, peak RSS MB with children, own peak RSS MB, exit code, stderr tail) of one command.
+    The own peak is the process's VmHWM polled until it exits; with children it is ru_maxrss."""
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         t0 = time.perf_counter()
         pid = os.posix_spawn(cmd[0], cmd, os.environ, file_actions=[(os.POSIX_SPAWN_DUP2, out.fileno(), 1),
                                                                    (os.POSIX_SPAWN_DUP2, err.fileno(), 2)])
-        _, status, ru = os.wait4(pid, 0)
+        own = 0.0
+        while True:
+            done, status, ru = os.wait4(pid, os.WNOHANG)
+            if done:
+                break
+            own = max(own, _own_peak_mb(pid) or 0.0)
+            time.sleep(0.02)
         wall = time.perf_counter() - t0
         err.seek(0)
         tail = err.read().decode(errors="replace").strip().splitlines()[-1:] or [""]
-    return wall, ru.ru_maxrss / 1024.0, os.waitstatus_to_exitcode(status), tail[0]
+    return wall, ru.ru_maxrss / 1024.0, own, os.waitstatus_to_exitcode(status), tail[0]
 
 
 def _columns(results_path):
@@ -72,8 +91,9 @@ def measure_analysis(sweep_binary, results_path):
                       "writes /analysis into a copy renamed over the file"))
     result = []
     for step, cmd, note in steps:
-        wall, peak, code, tail = _measure(cmd)
-        result.append((step, wall, peak, note if code == 0 else f"exit {code}: {tail}"))
+        wall, peak, own, code, tail = _measure(cmd)
+        note = f"{note}; own peak {own:.0f} MB (the rest is the damage check's child)" if code == 0 else f"exit {code}: {tail}"
+        result.append((step, wall, peak, note))
     if not design:
         result.append(("analyze", float("nan"), float("nan"), "skipped: the study has no saltelli or morris axis"))
     return result
@@ -91,7 +111,7 @@ def main():
              "axes": [{"saltelli": {"n": args.runs // 5, "params": {f"x{i}": [-3.141592653589793, 3.141592653589793] for i in (1, 2, 3)}}}]}
     (work / "study.json").write_text(json.dumps(study))
     out = work / "out.h5"
-    wall, peak, code, tail = _measure([sweep, "run", str(work / "study.json"), "-o", str(out), "-j", "2", "--quiet", "--force"])
+    wall, peak, own, code, tail = _measure([sweep, "run", str(work / "study.json"), "-o", str(out), "-j", "2", "--quiet", "--force"])
     if code != 0:
         sys.exit(f"bench_analysis: sweep run failed ({code}): {tail}")
     print(f"| step | wall s | peak RSS MB | note |\n|---|---|---|---|")
