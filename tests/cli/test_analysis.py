@@ -192,11 +192,67 @@ class SobolGAndMorris(TempDirTest):
             for p in ("05", "50", "95", "99.9"):
                 self.assertEqual(float(row["p" + p]), float(np.percentile(v, float(p))), p)
 
+    def test_summarize_by_a_numeric_grid_axis(self):
+        study = self.write_study("n.json", {"model": "sobol_g", "axes": [
+            {"param": "x1", "values": [0.9, 0.1, 0.5]},
+            {"sample": {"method": "lhs", "n": 50, "seed": 3, "params": {"x2": [0, 1]}}}]})
+        out = self.path("n.h5")
+        run(["run", study, "-o", out, "--quiet"], binary=SWEEP, check=0)
+        report = json.loads(run(["summarize", out, "--by", "x1", "--of", "y", "--stat", "count,max,p50", "--format", "json"],
+                                binary=SWEEP, check=0).stdout)
+        self.assertEqual([g["key"]["x1"] for g in report["groups"]], [0.1, 0.5, 0.9])  # sorted by key
+        with h5py.File(out, "r") as f:
+            x1, y = f["runs/x1"][()], f["runs/y"][()]
+        for g in report["groups"]:
+            values = y[x1 == g["key"]["x1"]]
+            self.assertEqual(g["outputs"]["y"]["count"], 50)
+            self.assertEqual(g["outputs"]["y"]["max"], float(values.max()))
+            self.assertEqual(g["outputs"]["y"]["p50"], float(np.percentile(values, 50)))
+        self.assertEqual(report["groups"][1]["outputs"]["y"]["max"], 0.0)  # x1 = 0.5 zeroes the a_1 = 0 factor
+
     def test_summarize_bad_stat(self):
         out = self.run_study("b", {"param": "x1", "values": [0.1, 0.2]})
         r = run(["summarize", out, "--of", "y", "--stat", "median"], binary=SWEEP, check=2)
         self.assertEqual(r.stderr.strip(), f'sweep: {out}: --stat "median": unknown statistic (expected count, min, max, mean, std '
                          'or pNN with NN a percent in [0, 100], e.g. p05, p50, p99.9)')
+
+
+class ExampleStudies(TempDirTest):
+    """The README's sensitivity studies are valid designs of the sizes it states (running them is
+    the README test's job)."""
+
+    def test_each_validates_with_its_run_count(self):
+        from support import SOURCE_DIR
+        expected = {"ishigami-saltelli": 8192 * 5, "sensitivity-dymol-rear-wheel": 512 * 6,
+                    "sensitivity-train-impact": 256 * 6, "sensitivity-m151-foomax": 512 * 6}
+        for name, runs in expected.items():
+            path = os.path.join(SOURCE_DIR, "configs", name + ".json")
+            with open(path) as f:
+                model = json.load(f)["model"]
+            if not has_model(model):
+                continue
+            r = run(["validate", path], binary=SWEEP, check=0)
+            self.assertEqual(r.stdout.strip(), f"{path}: ok ({runs} runs of model {model})")
+
+
+@unittest.skipUnless(has_model("ishigami"), "sweep built without the analytic models")
+class SensitivityPlot(TempDirTest):
+    def test_bars_for_each_analysed_output_and_a_clear_error_without(self):
+        study = self.write_study("s.json", ishigami_study(256, seed=4))
+        out = self.path("s.h5")
+        run(["run", study, "-o", out, "--quiet"], binary=SWEEP, check=0)
+        r = run(["plot", out, "--kind", "sensitivity", "-o", self.dir], binary=SWEEP, check=2)
+        self.assertEqual(r.stderr.strip(), f"sweep: {out}: --kind sensitivity needs indices under /analysis "
+                         f"(run sweep analyze sobol|morris {out} --output NAME first)")
+        run(["analyze", "sobol", out, "--output", "y", "--bootstrap", "50"], binary=SWEEP, check=0)
+        r = run(["plot", out, "--kind", "sensitivity", "-o", self.dir], binary=SWEEP, check=0)
+        png = self.path("s-sensitivity-sobol-y.png")
+        self.assertEqual(r.stdout.strip(), png)
+        from PIL import Image
+        with Image.open(png) as im:
+            self.assertGreater(im.size[0], 400)
+            pixels = np.asarray(im.convert("RGB"), dtype=float)
+        self.assertGreater(pixels.std(), 10.0)  # not blank: bars drawn
 
 
 if __name__ == "__main__":
