@@ -31,6 +31,23 @@ def analyses(path):
     return found
 
 
+def short_names(names):
+    """Labels that stay apart: the first path step and the shortest tail no other input shares,
+    `pavement.stiffness_lb_per_in`, `vehicle.supports[0].load_lb`, `x1`."""
+    parts = [n.split(".") for n in names]
+
+    def label(p, k):
+        return ".".join(p[-k:]) if k >= len(p) - 1 else p[0] + "." + ".".join(p[-k:])
+
+    out = []
+    for p in parts:
+        k = 1
+        while k < len(p) and sum(label(q, k) == label(p, k) for q in parts) > 1:
+            k += 1
+        out.append(label(p, k))
+    return out
+
+
 def _errors(data, name):
     est = np.asarray(data[name], dtype=float)
     return est, np.vstack([est - data[name + "_low"], data[name + "_high"] - est]).clip(min=0.0)
@@ -63,12 +80,12 @@ def plot_one(plt, method, output, data, attrs, out_dir, stem, source):
         axes[0].bar(x, est, 0.6, yerr=err, capsize=3)
         axes[0].set_ylabel("μ* (mean |elementary effect|, unit-cube scale)")
         axes[1].scatter(data["mu_star"], data["sigma"])
-        for name, m, s in zip(names, data["mu_star"], data["sigma"]):
-            axes[1].annotate(name.split(".")[-1], (m, s), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        for name, m, s in zip(short_names(names), data["mu_star"], data["sigma"]):
+            axes[1].annotate(name, (m, s), textcoords="offset points", xytext=(4, 4), fontsize=8)
         axes[1].set_xlabel("μ*")
         axes[1].set_ylabel("σ (interaction or non-linearity)")
     axes[0].set_xticks(x)
-    axes[0].set_xticklabels([n.split(".")[-1] for n in names], rotation=30, ha="right")
+    axes[0].set_xticklabels(short_names(names), rotation=30, ha="right")
     fig.suptitle(f"{'Sobol' if method == 'sobol' else 'Morris'}' sensitivity of {output}", fontsize=11)
     axes[0].set_title(_subtitle(attrs), fontsize=8)
     fig.tight_layout()
