@@ -217,6 +217,39 @@ class SobolGAndMorris(TempDirTest):
                          'or pNN with NN a percent in [0, 100], e.g. p05, p50, p99.9)')
 
 
+@unittest.skipUnless(has_model("ishigami"), "sweep built without the analytic models")
+class Determinism(TempDirTest):
+    def analysis(self, out):
+        r = run(["analyze", "sobol", out, "--output", "y", "--format", "json", "--bootstrap", "50", "--seed", "3", "--no-write"],
+                binary=SWEEP, check=0)
+        return json.loads(r.stdout)
+
+    def test_same_design_and_indices_at_any_thread_or_shard_count(self):
+        study = self.write_study("d.json", ishigami_study(300, second_order=True, seed=8))
+        outs = {}
+        for j in ("1", "2"):
+            outs[j] = self.path(f"j{j}.h5")
+            run(["run", study, "-o", outs[j], "-j", j, "--quiet"], binary=SWEEP, check=0)
+        parts = []
+        for k in (0, 1, 2):
+            parts.append(self.path(f"part{k}.h5"))
+            run(["run", study, "-o", parts[-1], "--shard", f"{k}/3", "--quiet"], binary=SWEEP, check=0)
+        outs["merged"] = self.path("merged.h5")
+        run(["merge", outs["merged"], *parts], binary=SWEEP, check=0)
+        columns = {}
+        for name, out in outs.items():
+            with h5py.File(out, "r") as f:
+                columns[name] = {c: f["runs/" + c][()] for c in ("x1", "x2", "x3", "y", "design.block", "design.matrix")}
+        for name in ("2", "merged"):
+            for c, v in columns["1"].items():
+                self.assertTrue(np.array_equal(v, columns[name][c]), f"{name}: {c}")
+        reference = self.analysis(outs["1"])
+        self.assertEqual(self.analysis(outs["merged"]), reference)
+        s2 = reference["outputs"][0]["inputs"][0]["S2"]
+        self.assertEqual(sorted(s2), ["x2", "x3"])  # S2 of x1 with each later input
+        self.assertEqual(self.analysis(outs["2"]), reference)
+
+
 class ExampleStudies(TempDirTest):
     """The README's sensitivity studies are valid designs of the sizes it states (running them is
     the README test's job)."""
