@@ -114,9 +114,10 @@ void write_analysis(const fs::path& results, const AnalysisReport& report) {
 namespace sweep {
 
 AnalysisReport run_analysis(const AnalysisRequest& request, bool write_back) {
-    const OutputLock lock(request.results);  // no writer may replace the file between the read and the write
+    if (!write_back) return analyze_results(request);  // a reader: no lock (the folder may be read-only)
+    const OutputLock lock(request.results);            // no writer may replace the file between the read and the write
     AnalysisReport report = analyze_results(request);
-    if (write_back) write_analysis(request.results, report);
+    write_analysis(request.results, report);
     return report;
 }
 

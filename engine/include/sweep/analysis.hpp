@@ -55,7 +55,8 @@ AnalysisReport analyze_results(const AnalysisRequest& request);
 // earlier analysis of the same output) through a copy renamed into place, under the output lock.
 void write_analysis(const std::filesystem::path& results, const AnalysisReport& report);
 
-// analyze_results, then (with write_back) write_analysis, holding the output lock throughout.
+// analyze_results, then (with write_back) write_analysis holding the output lock throughout; without
+// write_back no lock is taken (a read-only folder can be analysed).
 AnalysisReport run_analysis(const AnalysisRequest& request, bool write_back);
 
 }  // namespace sweep
