@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "sweep/design.hpp"
+#include "sweep/sampling.hpp"
 #include "sweep/sensitivity.hpp"
 
 namespace {
@@ -214,6 +215,27 @@ TEST(Bootstrap, PoissonWeightsHaveMeanAndVarianceOne) {
     }
     EXPECT_NEAR(sum / n, 1.0, 0.01);
     EXPECT_NEAR(sum2 / n - (sum / n) * (sum / n), 1.0, 0.02);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Sobol, DimensionsPastTheTenthMatchAnIndependentTable) {
+    // Points 3, 100, 517, 1000 and 1023 of the unscrambled sequence as scipy.stats.qmc.Sobol
+    // (its own copy of Joe & Kuo's new-joe-kuo-6.21201) gives them: dimensions 11-32 were added
+    // for the saltelli design's 2D dimensions.
+    const std::uint64_t n[] = {3, 100, 517, 1000, 1023};
+    const std::vector<std::pair<std::size_t, std::vector<double>>> expected = {
+        {10, {0.25, 0.4609375, 0.6025390625, 0.0849609375, 0.6787109375}},
+        {15, {0.75, 0.4921875, 0.7001953125, 0.3701171875, 0.4638671875}},
+        {20, {0.75, 0.7578125, 0.8291015625, 0.5224609375, 0.8662109375}},
+        {25, {0.25, 0.0078125, 0.0107421875, 0.9072265625, 0.3759765625}},
+        {31, {0.75, 0.4140625, 0.0458984375, 0.1455078125, 0.6142578125}},
+    };
+    for (const auto& [dimension, values] : expected) {
+        for (std::size_t k = 0; k < values.size(); ++k) EXPECT_EQ(sweep::sobol_point(n[k], dimension), values[k]) << dimension << " " << n[k];
+    }
 }
 
 }  // namespace
