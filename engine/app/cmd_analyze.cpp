@@ -70,9 +70,9 @@ void print_table(const AnalysisReport& r, const OutputAnalysis& o) {
     int width = 5;
     for (const auto& name : r.inputs) width = std::max(width, static_cast<int>(printable(name).size()));
     if (r.method == "sobol") {
-        std::printf("  %-*s  %-26s %-26s\n", width, "input", "S1", "ST");
+        std::printf("  %-*s  %-26s %s\n", width, "input", "S1", "ST");
         for (std::size_t i = 0; i < r.inputs.size(); ++i) {
-            std::printf("  %-*s  %-26s %-26s\n", width, printable(r.inputs[i]).c_str(), cell(o.sobol.first[i]).c_str(),
+            std::printf("  %-*s  %-26s %s\n", width, printable(r.inputs[i]).c_str(), cell(o.sobol.first[i]).c_str(),
                         cell(o.sobol.total[i]).c_str());
         }
         for (std::size_t i = 0; r.second_order && i < r.inputs.size(); ++i) {
