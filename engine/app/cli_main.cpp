@@ -161,6 +161,8 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_submit(app, context);
     setup_compare(app, context);
     setup_plot(app, context);
+    setup_analyze(app, context);
+    setup_summarize(app, context);
     setup_model_commands(app, context);
 
     if (argc == 1) {

@@ -10,7 +10,8 @@ import unittest
 from support import SOURCE_DIR, SWEEP, TempDirTest, has_model, run
 
 README = os.path.join(SOURCE_DIR, "README.md")
-EXAMPLES = ["dymol-crossing-geometry-speed.json", "train-impact-speed-consist.json", "nrmm-table-m151.json"]
+EXAMPLES = ["dymol-crossing-geometry-speed.json", "train-impact-speed-consist.json", "nrmm-table-m151.json",
+            "ishigami-saltelli.json"]
 
 
 def readme():
@@ -21,7 +22,7 @@ def readme():
 class ReadmeSnippets(TempDirTest):
     def setUp(self):
         super().setUp()
-        if not all(has_model(m) for m in ("obstacle", "dymol", "train")):
+        if not all(has_model(m) for m in ("obstacle", "dymol", "train", "ishigami")):
             self.skipTest("this build has not every model")
         self.configs = os.path.join(self.dir, "configs")
         shutil.copytree(os.path.join(SOURCE_DIR, "configs"), self.configs)
@@ -43,7 +44,7 @@ class ReadmeSnippets(TempDirTest):
     def test_axis_kind_examples_validate(self):
         rows = re.findall(r"^\| (\w+) \| `(\{.*?\})` \|", readme(), flags=re.M)
         kinds = [kind for kind, _ in rows]
-        self.assertEqual(kinds, ["values", "range", "linspace", "zip", "cases", "sample"])
+        self.assertEqual(kinds, ["values", "range", "linspace", "zip", "cases", "sample", "saltelli", "morris"])
         bases = []
         for name in EXAMPLES:
             with open(os.path.join(self.configs, name)) as f:
