@@ -1,4 +1,4 @@
-// sweep info OUT.h5 [--failures]  and  sweep export OUT.h5 [--csv FILE] [--columns a,b,...]
+// sweep info OUT.h5 [--failures]
 #include <algorithm>
 #include <map>
 #include <tuple>
@@ -9,7 +9,6 @@
 #include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/journal.hpp"
-#include "sweep/output_path.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep::cli {
@@ -70,6 +69,17 @@ void print_reasons(const ResultsTable& table, std::uint64_t failed, std::uint64_
     }
 }
 
+// "3 computed, 12 reused from old.h5" (sweep run --reuse: /provenance computed and reused_from).
+std::string reuse_line(const json& provenance) {
+    std::string text = std::to_string(provenance.value("computed", std::int64_t{0})) + " computed";
+    const json sources = json::parse(provenance["reused_from"].get<std::string>(), nullptr, false);
+    if (!sources.is_array()) return text + ", reused from an unreadable list";
+    for (const auto& src : sources) {
+        text += ", " + std::to_string(src.value("runs", std::int64_t{0})) + " reused from " + printable(src.value("file", std::string()));
+    }
+    return text;
+}
+
 void info(const std::string& path, bool failures) {
     const std::filesystem::path journal = Journal::folder_for(path);
     if (std::filesystem::is_directory(path)) return journal_info(path);
@@ -81,6 +91,7 @@ void info(const std::string& path, bool failures) {
     std::cout << "runs       " << s.rows << " in this file of " << s.run_count << " in the study: " << s.ok << " ok, " << s.flagged
               << " flagged, " << s.failed << " failed, " << s.not_run << " not run\n";
     const auto& p = s.provenance;
+    if (p.contains("reused_from")) std::cout << "reuse      " << reuse_line(p) << '\n';
     auto attr = [&](const char* key) { return p.contains(key) ? (p[key].is_string() ? p[key].get<std::string>() : p[key].dump()) : std::string("?"); };
     if (s.parts.empty()) {
         std::cout << "provenance " << attr("user") << "@" << attr("host") << ", " << attr("started_utc") << " .. " << attr("finished_utc")
@@ -112,18 +123,6 @@ void info(const std::string& path, bool failures) {
     if (failures) print_reasons(table, s.failed, s.flagged);
 }
 
-std::vector<std::string> split(const std::string& text) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    while (start <= text.size() && !text.empty()) {
-        const auto comma = text.find(',', start);
-        out.push_back(text.substr(start, comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
-}
-
 }  // namespace
 
 void setup_info(CLI::App& app, Context&) {
@@ -133,27 +132,6 @@ void setup_info(CLI::App& app, Context&) {
     cmd->add_option("results", *path, "results file (HDF5)")->required();
     cmd->add_flag("--failures", *failures, "list the failed runs with their messages");
     cmd->callback([path, failures] { info(*path, *failures); });
-}
-
-void setup_export(CLI::App& app, Context&) {
-    auto path = std::make_shared<std::string>();
-    auto csv = std::make_shared<std::string>();
-    auto columns = std::make_shared<std::string>();
-    auto* cmd = app.add_subcommand("export", "write /runs as a flat CSV table");
-    cmd->add_option("results", *path, "results file (HDF5)")->required();
-    cmd->add_option("--csv", *csv, "CSV file to write (default: standard output)");
-    cmd->add_option("--columns", *columns, "comma-separated column names (default: all)");
-    cmd->callback([path, csv, columns] {
-        if (csv->empty()) {
-            export_csv(*path, std::cout, split(*columns));
-            return;
-        }
-        const auto out = check_output_path(*csv, {{*path, "the results file being exported"}});
-        remove_stale_temporaries(out);
-        ReplacingFile file(out);
-        export_csv(*path, file.stream(), split(*columns));
-        file.commit();
-    });
 }
 
 }  // namespace sweep::cli

@@ -9,6 +9,10 @@
 #include "assemble_parts.hpp"
 #include "chunk_compressor.hpp"
 #include "sweep/output_path.hpp"
+#include "columns.hpp"
+#include "layout.hpp"
+#include "run_inputs.hpp"
+#include "sweep/results.hpp"
 
 namespace sweep {
 namespace fs = std::filesystem;
@@ -58,6 +62,7 @@ Buffer defaults(const ColumnSchema& column, const Pass& pass, const std::vector<
         return std::vector<double>(n, std::numeric_limits<double>::quiet_NaN());
     case h5::Type::i64:
         if (spec && spec->source == columns::Source::case_index) return columns::case_indices(*spec, pass.plan, ids);
+        if (spec && spec->source == columns::Source::param) return columns::param_integers(*spec, pass.plan, ids);
         if (column.name == "run_id") return std::vector<std::int64_t>(ids.begin(), ids.end());
         return std::vector<std::int64_t>(n, 0);
     case h5::Type::u64: {
@@ -70,6 +75,9 @@ Buffer defaults(const ColumnSchema& column, const Pass& pass, const std::vector<
         return v;
     }
     case h5::Type::i8: return std::vector<std::int8_t>(n, column.name == "status" ? std::int8_t{2} : std::int8_t{0});
+    case h5::Type::b8:
+        if (spec && spec->source == columns::Source::param) return columns::param_flags(*spec, pass.plan, ids);
+        return std::vector<std::int8_t>(n, 0);
     case h5::Type::str:
         if (spec) return columns::param_strings(*spec, pass.plan, ids);
         return std::vector<std::string>(n);
@@ -312,6 +320,7 @@ AssembleReport assemble(const std::vector<fs::path>& part_paths, const fs::path&
         layout::write_failures(file, std::move(failures));
         runs.close();
         layout::write_tables(file, model, plan, selection);
+        run_inputs::write(file, study, model, plan, selection, options.threads);
         file.close();
     }
     atomic.commit();

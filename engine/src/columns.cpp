@@ -1,11 +1,45 @@
 #include "columns.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sweep/study.hpp"
 #include "sweep/validate.hpp"
 
 namespace sweep::columns {
+
+namespace {
+
+// As typed: booleans as booleans, integers of a parameter declared integer as integers, other
+// numbers as doubles, anything else (strings, lists, objects) as text.
+h5::Type param_type(const AxisParam& param, const ParameterDecl* decl) {
+    const auto& v = param.values;
+    if (std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_boolean(); })) return h5::Type::b8;
+    if (!std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); })) return h5::Type::str;
+    const bool integral = std::all_of(v.begin(), v.end(), [](const json& x) {
+        return x.is_number_integer() || (std::abs(x.get<double>()) < 9e15 && x.get<double>() == std::trunc(x.get<double>()));
+    });
+    return decl && decl->type == ValueType::integer && integral ? h5::Type::i64 : h5::Type::f64;
+}
+
+// design.block and design.matrix: which block of a saltelli or morris design a run is in and its
+// place there (sweep/design.hpp), derived from the axis index like a case column.
+void add_design_columns(const Axis& axis, std::size_t a, std::vector<Spec>& specs) {
+    std::string order;
+    for (std::size_t d = 0; d < axis.design->dimensions(); ++d) order += (d ? ", " : "") + std::to_string(d + 1) + " " + axis.design->params[d];
+    const bool saltelli = axis.kind == Axis::Kind::saltelli;
+    Spec block{"design.block", h5::Type::i64, Source::case_index, "1", "design",
+               saltelli ? "Saltelli block j of " + axis.pointer + ": the rows of sample j of A and B" : "Morris trajectory of " + axis.pointer};
+    Spec matrix{"design.matrix", h5::Type::str, Source::case_label, "", "design",
+                saltelli ? "A, B, AB_i (A with input i from B) or BA_i (B with input i from A); inputs: " + order
+                         : "base (the trajectory's start) or move_i (input i moved by delta from the previous row); inputs: " + order};
+    block.axis = a;
+    matrix.axis = a;
+    specs.push_back(block);
+    specs.push_back(matrix);
+}
+
+}  // namespace
 
 std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
     std::vector<Spec> specs = {
@@ -30,14 +64,15 @@ std::vector<Spec> fixed(const Model& model, const RunPlan& plan) {
         }
         for (std::size_t p = 0; p < axis.params.size(); ++p) {
             const auto& param = axis.params[p];
-            const bool numeric = std::all_of(param.values.begin(), param.values.end(), [](const json& v) { return v.is_number(); });
             const auto* decl = find_declaration(model, param.path);
-            Spec c{param.path.text(), numeric ? h5::Type::f64 : h5::Type::str, Source::param, decl ? decl->unit : "", "parameter",
-                   decl ? decl->description : "swept by " + axis.pointer};
+            Spec c{param.path.text(), param_type(param, decl),
+                   Source::param,     decl ? decl->unit : "",
+                   "parameter",       decl ? decl->description : "swept by " + axis.pointer};
             c.axis = a;
             c.param = p;
             specs.push_back(c);
         }
+        if (axis.design) add_design_columns(axis, a, specs);
     }
     for (std::uint32_t o = 0; o < model.outputs().size(); ++o) {
         if (!model.outputs()[o].indexed) specs.push_back(output(model, o, -1));
@@ -73,10 +108,30 @@ std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const s
     return out;
 }
 
+std::vector<std::int64_t> param_integers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<std::int64_t> out;
+    out.reserve(run_ids.size());
+    const auto& values = plan.axes()[spec.axis].params[spec.param].values;
+    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(values[plan.index(id, spec.axis)].get<double>()));
+    return out;
+}
+
+std::vector<std::int8_t> param_flags(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
+    std::vector<std::int8_t> out;
+    out.reserve(run_ids.size());
+    const auto& values = plan.axes()[spec.axis].params[spec.param].values;
+    for (auto id : run_ids) out.push_back(values[plan.index(id, spec.axis)].get<bool>() ? 1 : 0);
+    return out;
+}
+
 std::vector<std::int64_t> case_indices(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
     std::vector<std::int64_t> out;
     out.reserve(run_ids.size());
-    for (auto id : run_ids) out.push_back(static_cast<std::int64_t>(plan.index(id, spec.axis)));
+    const auto& design = plan.axes()[spec.axis].design;
+    for (auto id : run_ids) {
+        const auto k = plan.index(id, spec.axis);
+        out.push_back(static_cast<std::int64_t>(design ? design->block(k) : k));
+    }
     return out;
 }
 
@@ -87,7 +142,7 @@ std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, co
     for (auto id : run_ids) {
         const auto k = plan.index(id, spec.axis);
         if (spec.source == Source::case_label) {
-            out.push_back(axis.case_labels[k]);
+            out.push_back(axis.design ? axis.design->matrix(k) : axis.case_labels[k]);
         } else {
             const auto& v = axis.params[spec.param].values[k];
             out.push_back(v.is_string() ? v.get<std::string>() : canonical_dump(v));
@@ -106,6 +161,7 @@ h5::Type type_of(hid_t dataset) {
     h5::Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
     switch (H5Tget_class(type.id())) {
     case H5T_STRING: return h5::Type::str;
+    case H5T_ENUM: return h5::Type::b8;
     case H5T_FLOAT: return h5::Type::f64;
     case H5T_INTEGER: {
         const auto size = H5Tget_size(type.id());

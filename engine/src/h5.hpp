@@ -37,8 +37,9 @@ private:
 void check(herr_t status, const std::string& what);
 void silence_errors();  // no HDF5 error stack on stderr: we throw instead
 
-enum class Type { f64, i64, u64, i8, str };
-hid_t native(Type type);  // H5T_NATIVE_* (a string type is made per use)
+// b8: a boolean, stored as h5py stores numpy bools (an int8 enum FALSE = 0, TRUE = 1), held as int8.
+enum class Type { f64, i64, u64, i8, str, b8 };
+hid_t native(Type type);  // H5T_NATIVE_* or the boolean enum (a string type is made per use)
 Handle string_type();     // variable-length UTF-8 string
 // A transfer list whose conversion buffer is 64 KiB: HDF5's default callocs 1 MiB for every read
 // or write that converts (strings, narrower integers).
@@ -54,6 +55,9 @@ class File {
 public:
     static File create(const std::string& path, Build build = Build::on_disk);  // truncates
     static File open_read(const std::string& path);
+    // Read-write, for amending a complete file in place (sweep analyze writes /analysis into a
+    // copy it then renames): the caller holds the output lock. No damage check of its own.
+    static File open_write(const std::string& path);
     const std::string& path() const noexcept { return path_; }
     hid_t id() const noexcept { return handle_.id(); }
     void close();  // an error here (the in-memory image is written now) names the file

@@ -5,6 +5,7 @@
 
 #include "columns.hpp"
 #include "layout.hpp"
+#include "run_inputs.hpp"
 #include "sweep/results.hpp"
 
 namespace sweep {
@@ -83,6 +84,12 @@ void write_column(hid_t runs, const columns::Spec& spec, const std::vector<RunRe
     case columns::Source::param:
         if (spec.type == h5::Type::str) {
             h5::write_string_rows(dataset.id(), 0, columns::param_strings(spec, plan, ids), what);
+        } else if (spec.type == h5::Type::b8) {
+            const auto v = columns::param_flags(spec, plan, ids);
+            h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        } else if (spec.type == h5::Type::i64) {
+            const auto v = columns::param_integers(spec, plan, ids);
+            h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
         } else {
             const auto v = columns::param_numbers(spec, plan, ids);
             h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
@@ -197,6 +204,7 @@ void write_part(const fs::path& path, const StudyContext& context, std::vector<R
         if (study.want_series && !model.series().empty()) write_series(file, model, records);
         runs.close();
         if (fill_selection) layout::write_tables(file, model, plan, selection);
+        if (fill_selection) run_inputs::write(file, study, model, plan, selection, 1);
         file.close();
     }
     atomic.commit();

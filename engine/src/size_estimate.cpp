@@ -55,7 +55,7 @@ double series_bytes_per_run(const Model& model, const RunPlan& plan) {
 
 std::uint64_t estimate_output_bytes(const Model& model, const RunPlan& plan, bool want_series) {
     std::uint64_t columns = 4;  // run_id, point_hash, status, wall_s
-    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size();
+    for (const auto& axis : plan.axes()) columns += axis.kind == Axis::Kind::cases ? 2 : axis.params.size() + (axis.design ? 2 : 0);
     for (const auto& decl : model.outputs()) columns += decl.indexed ? 8 : 1;  // a guess of 8 per indexed family
     std::uint64_t bytes = plan.run_count() * columns * 8 + fixed_bytes;
     if (want_series && !model.series().empty() && plan.run_count() > 0) {

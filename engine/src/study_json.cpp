@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "decimal_grid.hpp"
+#include "design_json.hpp"
 #include "json_limits.hpp"
 #include "sweep/error.hpp"
 #include "sweep/hash.hpp"
@@ -157,7 +159,12 @@ std::vector<json> range_values(const InputView& range) {
     if (count > static_cast<double>(max_axis_values)) range.fail("step", "the range has more than 1e8 values");
     std::vector<json> values;
     values.reserve(static_cast<std::size_t>(count));
-    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) values.emplace_back(start + static_cast<double>(k) * step);
+    // On the decimal grid as typed (decimal_grid.hpp); the binary formula only where it cannot apply.
+    const auto grid = decimal_grid::Grid::range(start, step);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) {
+        const auto exact = grid ? grid->value(k) : std::nullopt;
+        values.emplace_back(exact ? *exact : start + static_cast<double>(k) * step);
+    }
     return values;
 }
 
@@ -168,9 +175,11 @@ std::vector<json> linspace_values(const InputView& spec) {
     const auto num = spec.integer("num", Range{.min = 1, .max = static_cast<double>(max_axis_values)});
     std::vector<json> values;
     values.reserve(static_cast<std::size_t>(num));
+    const auto grid = num > 1 ? decimal_grid::Grid::linspace(start, stop, static_cast<std::uint64_t>(num - 1)) : std::nullopt;
     for (long long k = 0; k < num; ++k) {
         const double t = num == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(num - 1);
-        values.emplace_back(k == num - 1 ? stop : start + t * (stop - start));
+        const auto exact = grid ? grid->value(static_cast<std::uint64_t>(k)) : std::nullopt;
+        values.emplace_back(exact ? *exact : k == num - 1 ? stop : start + t * (stop - start));
     }
     return values;
 }
@@ -219,7 +228,7 @@ std::vector<AxisParam> sample_params(const InputView& spec) {
 Axis parse_axis(const InputView& view, std::size_t index) {
     Axis axis;
     axis.pointer = view.pointer();
-    if (!view.json().is_object()) view.fail("expected an axis object ({\"param\", \"values\"|\"range\"|\"linspace\"}, {\"zip\"}, {\"cases\"} or {\"sample\"})");
+    if (!view.json().is_object()) view.fail("expected an axis object ({\"param\", \"values\"|\"range\"|\"linspace\"}, {\"zip\"}, {\"cases\"}, {\"sample\"}, {\"saltelli\"} or {\"morris\"})");
     const auto& j = view.json();
     if (j.contains("param")) {
         view.only({"param", "values", "range", "linspace"});
@@ -278,14 +287,19 @@ Axis parse_axis(const InputView& view, std::size_t index) {
         view.only({"sample"});
         axis.kind = Axis::Kind::sample;
         axis.params = sample_params(view.object("sample"));
+    } else if (j.contains("saltelli") || j.contains("morris")) {
+        const bool saltelli = j.contains("saltelli");
+        view.only({saltelli ? "saltelli" : "morris"});
+        return parse_design_axis(view.object(saltelli ? "saltelli" : "morris"),
+                                 saltelli ? AxisDesign::Method::saltelli : AxisDesign::Method::morris, view.pointer());
     } else {
         std::vector<std::string> keys;
         for (const auto& [key, unused] : j.items()) keys.push_back(key);
         std::string hint;
         for (const auto& key : keys) {
-            if (auto guess = did_you_mean(key, {"param", "zip", "cases", "sample"})) hint = " (did you mean \"" + *guess + "\"?)";
+            if (auto guess = did_you_mean(key, {"param", "zip", "cases", "sample", "saltelli", "morris"})) hint = " (did you mean \"" + *guess + "\"?)";
         }
-        view.fail("expected \"param\", \"zip\", \"cases\" or \"sample\"" + hint);
+        view.fail("expected \"param\", \"zip\", \"cases\", \"sample\", \"saltelli\" or \"morris\"" + hint);
     }
     return axis;
 }
@@ -293,6 +307,11 @@ Axis parse_axis(const InputView& view, std::size_t index) {
 }  // namespace
 
 std::pair<fs::path, std::string> Study::locate(const std::string& pointer) const {
+    for (auto it = override_origins.rbegin(); it != override_origins.rend(); ++it) {  // the last override of a value wins
+        if (pointer.rfind(it->pointer, 0) == 0 && (pointer.size() == it->pointer.size() || pointer[it->pointer.size()] == '/')) {
+            return {it->argument, pointer.substr(it->pointer.size())};
+        }
+    }
     // The innermost $ref holding the pointer, unless the value is one of the overrides written
     // beside that $ref: then it belongs to the file citing it (an outer $ref, or the study).
     const RefOrigin* best = nullptr;
@@ -324,6 +343,7 @@ Study parse_study(const std::string& text, const fs::path& file, const StudyOpti
     const fs::path canonical = fs::weakly_canonical(file);
     RefContext refs{{canonical}, study.refs, canonical.parent_path(), options.allow_ref_outside};
     inline_refs(study.document, file, "", "", refs);
+    study.override_origins = apply_overrides(study.document, options.overrides);
     study.sha256 = sha256_hex(canonical_dump(study.document));
 
     try {
@@ -358,6 +378,9 @@ Study parse_study(const std::string& text, const fs::path& file, const StudyOpti
                         throw InputError(axis.pointer, "parameter \"" + param.path.text() + "\" is already swept by " + it->second +
                                                            " (expected each parameter on one axis; use zip to vary two together)");
                     }
+                }
+                if (axis.design && !swept.emplace("design.block", axis.pointer).second) {
+                    throw InputError(axis.pointer, "a study has at most one saltelli or morris axis (the first is " + swept["design.block"] + ")");
                 }
                 if (axis.kind == Axis::Kind::cases && !swept.emplace(axis.case_column, axis.pointer).second) {
                     throw InputError(axis.pointer + "/name", "column name \"" + axis.case_column + "\" is already used");

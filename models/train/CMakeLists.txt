@@ -4,7 +4,12 @@ sweep_add_model(train
     src/car_fields.cpp
     src/input.cpp
     src/forces.cpp
+    src/train_system.cpp
+    src/fct.cpp
+    src/observation.cpp
     src/simulation.cpp
-    src/deck.cpp
+    src/printed_value.cpp
+    src/importer.cpp
     src/declarations.cpp
-    src/model.cpp)
+    src/model.cpp
+  LINK_PRIVATE sweep_models_common)

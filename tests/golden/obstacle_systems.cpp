@@ -12,12 +12,12 @@
 #include "models/obstacle/crossing.hpp"
 #include "models/obstacle/forces.hpp"
 #include "models/obstacle/moveb.hpp"
-#include "models/obstacle/params.hpp"
+#include "models/obstacle/input.hpp"
 
 namespace golden {
 namespace {
 
-namespace so = sweep::obstacle;
+namespace so = sweep::models::obstacle;
 using so::SmallVector;
 
 // The EQSOL settings crossing.cpp gives FORCES and MOVEB (a mismatch shows in the capture check).

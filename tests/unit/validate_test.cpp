@@ -7,7 +7,7 @@
 
 namespace {
 std::string error_of(const std::string& text) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     try {
         const auto s = sweep::parse_study(text, "s.json");
         sweep::validate_study(s, *model);
@@ -57,7 +57,7 @@ TEST(Validate, ParallelChecksReportTheLowestFailingValue) {
     std::string values = "[";
     for (int k = 0; k < 2000; ++k) values += (k ? ", " : "") + std::string(k == 1234 || k >= 1999 ? "0.005" : "1");
     values += "]";
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto s = sweep::parse_study(R"({"model": "oscillator", "base": {"dt_s": 0.01},
                                           "axes": [{"param": "label", "values": ["a", "b"]}, {"param": "t_end_s", "values": )" +
                                           values + "}]}",
@@ -82,7 +82,7 @@ TEST(Validate, ChecksEachValueAgainstTheOtherAxesFirstValues) {
 }
 
 TEST(Validate, RunLimitNeedsForce) {
-    const auto model = sweep::testing::make_oscillator_model();
+    const auto model = sweep::models::make_oscillator_model();
     const auto s = sweep::parse_study(R"({"model": "oscillator", "limits": {"max_runs": 5},
                                           "axes": [{"param": "mass_kg", "linspace": {"start": 1, "stop": 2, "num": 6}}]})",
                                       "s.json");
@@ -123,4 +123,21 @@ TEST(Validate, UsualRangeWarnsOncePerParameter) {
     EXPECT_EQ(warnings[0].pointer, "/axes/0/values/1");
     EXPECT_EQ(warnings[0].message, "value 1.95 of \"angle_deg\" is outside the usual range 90 to 270 deg: degrees, not radians "
                                    "(and 2 more values)");
+}
+
+TEST(Validate, ReportsEveryMistakeUpToTwenty) {
+    const auto model = sweep::models::make_oscillator_model();
+    std::string values;
+    for (int k = 0; k < 25; ++k) values += (k ? ", " : "") + std::to_string(2 + k);  // 25 damping ratios above 0.99
+    const auto s = sweep::parse_study(R"({"model": "oscillator", "axes": [{"param": "damping_ratio", "values": [)" + values + "]}]}",
+                                      "s.json");
+    try {
+        sweep::validate_study(s, *model);
+        FAIL() << "no error";
+    } catch (const sweep::FileInputError& e) {
+        EXPECT_STREQ(e.what(), "s.json: /axes/0/values/0: value 2 out of range for \"damping_ratio\" (expected a number in [0, 0.99])");
+        ASSERT_EQ(e.also().size(), 20u);
+        EXPECT_EQ(e.also()[18], "s.json: /axes/0/values/19: value 21 out of range for \"damping_ratio\" (expected a number in [0, 0.99])");
+        EXPECT_EQ(e.also()[19], "5 more mistakes not shown (the first 20 are)");
+    }
 }

@@ -1,4 +1,4 @@
-// CLEAR [L2914-3149] (ALGORITHM.md Sec. 7). Both profiles are polylines, so the extremes of the
+// CLEAR [L2914-3149]. Both profiles are polylines, so the extremes of the
 // vertical gap are at breakpoints of one or the other: (a) the vehicle above each obstacle
 // breakpoint, (b) the obstacle below each vehicle breakpoint, (c) the hitch.
 #include <array>
@@ -8,7 +8,7 @@
 
 #include "models/obstacle/clear.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 inline constexpr double no_point_below = 1000.0;  // U3: CLO sentinel (the only one that can survive)
@@ -117,4 +117,4 @@ Clearance clear(const Vehicle& v, const Geometry& g, const State& s, ClearMemo* 
     return out;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

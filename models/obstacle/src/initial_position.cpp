@@ -1,4 +1,4 @@
-// Initial position [L2221-2387] (ALGORITHM.md Sec. 4.4): the front wheel 0.1 in before hub point 2
+// Initial position [L2221-2387]: the front wheel 0.1 in before hub point 2
 // on the approach, the rest of the vehicle from the approach slope; tracked vehicles back off until
 // the front spridler clears its profile; the trailer hangs behind on hub profile 3.
 #include <cmath>
@@ -6,7 +6,7 @@
 #include "models/obstacle/atn2.hpp"
 #include "models/obstacle/crossing.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 namespace {
 
 inline constexpr double start_offset_in = 0.1;            // D14: "1/10 inches" before hub point 2
@@ -121,4 +121,4 @@ State initial_position(const Vehicle& v, const Geometry& g, const Options& o) {
     return s;
 }
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

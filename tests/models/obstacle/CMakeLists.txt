@@ -4,7 +4,7 @@ get_filename_component(obstacle_configs ${CMAKE_CURRENT_SOURCE_DIR}/../../../con
 
 function(obstacle_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE sweep_model_obstacle GTest::gtest_main sweep_warnings)
+  target_link_libraries(${name} PRIVATE sweep_model_obstacle sweep_test_support GTest::gtest_main sweep_warnings)
   target_compile_definitions(${name} PRIVATE SWEEP_TEST_DATA_DIR="${obstacle_test_data}"
                                              SWEEP_CONFIG_DIR="${obstacle_configs}")
   gtest_discover_tests(${name} PROPERTIES LABELS "${label}")
@@ -18,9 +18,7 @@ obstacle_test(obstacle_input_test unit input_test.cpp importer_test.cpp)
 obstacle_test(obstacle_model_test models model_test.cpp invariants_test.cpp)
 obstacle_test(obstacle_validation_test validation validation_test.cpp)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/table/CMakeLists.txt)
-  add_subdirectory(table)
-endif()
+add_subdirectory(table)
 
 obstacle_test(obstacle_solver_outcomes_test models solver_outcomes_test.cpp)
 

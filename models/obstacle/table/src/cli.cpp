@@ -15,8 +15,11 @@
 #include "models/obstacle/table/nrmm_table.hpp"
 #include "models/obstacle/table/table_reader.hpp"
 #include "sweep/error.hpp"
+#include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
+
+using models::fixed;
 
 namespace {
 
@@ -46,12 +49,6 @@ std::string read_text(const std::string& file) {
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
-}
-
-std::string fixed(double v, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
 }
 
 // NRMM reads every row as a value: a failed or flagged cell must not reach it unmarked.
@@ -111,4 +108,4 @@ int run_interp(const std::vector<std::string>& args, std::ostream& out, std::ost
     return exit_ok;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

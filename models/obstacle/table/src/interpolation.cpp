@@ -7,16 +7,13 @@
 
 #include "sweep/error.hpp"
 #include "sweep/units.hpp"
+#include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
+
+using models::fixed;
 
 namespace {
-
-std::string fixed(double v, int decimals) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
-}
 
 // The bracketing interval of `q` on an ascending axis and the weight of its upper end.
 struct Bracket {
@@ -92,4 +89,4 @@ InterpolatedValues interpolate(const LegacyTable& table, const ObstacleQuery& qu
     return out;
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

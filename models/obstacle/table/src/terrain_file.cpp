@@ -4,14 +4,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "models/obstacle/table/fortran_io.hpp"
+#include "models/common/fortran_cards.hpp"
 #include "sweep/error.hpp"
+#include "models/common/number_text.hpp"
 
-namespace sweep::obstacle_table {
+namespace sweep::models::obstacle::table {
+
+using models::general;
 
 namespace {
 
-// The listing's end-of-file test: IF(OBH.GE.99999.99) (OCR-garbled, ALGORITHM.md U19).
+// The listing's end-of-file test: IF(OBH.GE.99999.99) (OCR-garbled in the listing).
 constexpr double end_of_file_height = 99999.99;
 constexpr int lsig_single = 2;
 constexpr int lsig_sequence = 3;
@@ -19,20 +22,6 @@ constexpr int lsig_profile = 1;
 constexpr const char* terrain_data_note =
     "rolling resistance (RTOW) and friction (FMU) per assembly are not in a terrain file: OBS78B reads them from "
     "its control input, set terrain.rolling_resistance and terrain.friction";
-
-std::vector<std::string> split_lines(std::string_view text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start < text.size()) {
-        std::size_t end = text.find('\n', start);
-        if (end == std::string_view::npos) end = text.size();
-        std::string line(text.substr(start, end - start));
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        lines.push_back(std::move(line));
-        start = end + 1;
-    }
-    return lines;
-}
 
 std::string columns(int first, int width) {
     return "columns " + std::to_string(first) + "-" + std::to_string(first + width - 1);
@@ -50,27 +39,21 @@ struct LineReader {
     }
 
     double real(std::size_t index, int first, int width, int decimals, const std::string& expected) const {
-        const std::string_view field = fortran_field(line(index, expected), first, width);
-        if (const auto v = read_fortran_real(field, decimals)) return *v;
+        const std::string_view field = models::fortran::field(line(index, expected), first, width);
+        if (const auto v = models::fortran::read_real(field, decimals)) return *v;
         throw FileInputError(file, "line " + std::to_string(index + 1),
                              columns(first, width) + " '" + std::string(field) + "' is not a number (expected " +
                                  expected + ")");
     }
 
     long long integer(std::size_t index, int first, int width, const std::string& expected) const {
-        const std::string_view field = fortran_field(line(index, expected), first, width);
-        if (const auto v = read_fortran_int(field)) return *v;
+        const std::string_view field = models::fortran::field(line(index, expected), first, width);
+        if (const auto v = models::fortran::read_integer(field)) return *v;
         throw FileInputError(file, "line " + std::to_string(index + 1),
                              columns(first, width) + " '" + std::string(field) + "' is not an integer (expected " +
                                  expected + ")");
     }
 };
-
-std::string number_text(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", v);
-    return buffer;
-}
 
 // Distinct values in order of first appearance.
 std::vector<double> distinct(const std::vector<TerrainObstacle>& obstacles, double TerrainObstacle::*member) {
@@ -86,7 +69,7 @@ std::vector<double> distinct(const std::vector<TerrainObstacle>& obstacles, doub
 }  // namespace
 
 TerrainFile parse_terrain_file(std::string_view text, const std::string& file) {
-    const std::vector<std::string> lines = split_lines(text);
+    const std::vector<std::string> lines = models::fortran::records(text);
     const LineReader in{lines, file};
     TerrainFile terrain;
 
@@ -158,7 +141,7 @@ json terrain_study_fragment(const TerrainFile& terrain, const std::string& file)
     json fragment;
     fragment["model"] = "obstacle";
     std::string description = "obstacle axes imported from the OBS78B terrain file " + file + " (LSIG " +
-                              std::to_string(terrain.lsig) + ", GRADE " + number_text(terrain.grade_percent) + " %, " +
+                              std::to_string(terrain.lsig) + ", GRADE " + general(terrain.grade_percent) + " %, " +
                               std::to_string(obs.size()) + " obstacles";
     if (grid && terrain.counts) {
         const TerrainCounts& c = *terrain.counts;
@@ -209,4 +192,4 @@ json import_terrain_file(const std::filesystem::path& path) {
     return terrain_study_fragment(parse_terrain_file(text.str(), file), file);
 }
 
-}  // namespace sweep::obstacle_table
+}  // namespace sweep::models::obstacle::table

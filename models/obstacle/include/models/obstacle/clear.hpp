@@ -1,15 +1,15 @@
 // CLEAR [L2914-3149]: minimum vertical clearance between the vehicle bottom profile (and the hitch)
-// and the obstacle polyline at the current position (ALGORITHM.md Sec. 7). Negative = interference.
+// and the obstacle polyline at the current position. Negative = interference.
 #pragma once
 
 #include <vector>
 
 #include "models/obstacle/geometry.hpp"
-#include "models/obstacle/sincos_memo.hpp"
+#include "models/obstacle/detail/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 struct Clearance {
     double clearance_in = 0.0;  // MINCLR
@@ -30,4 +30,4 @@ Clearance clear(const Vehicle& vehicle, const Geometry& geometry, const State& s
 // Height of the obstacle polyline (extrapolated beyond its ends) at x.
 double obstacle_height(const Geometry& geometry, double x);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -1,6 +1,6 @@
 // One obstacle crossing: the OBS78B obstacle loop body [L2185-2520] — the vertical check, OBGEOM,
 // the initial position, the movement loop (CLEAR, FORCES, MOVEB) and the per-obstacle results
-// CLRMIN, FOOMAX, FOO (ALGORITHM.md Sec. 4 and 11).
+// CLRMIN, FOOMAX, FOO.
 #pragma once
 
 #include <array>
@@ -14,7 +14,7 @@
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 // Terrain-vehicle data of the control file: per assembly (front support, rear support, trailer).
 struct Terrain {
@@ -68,4 +68,4 @@ CrossingResult cross(const Vehicle& vehicle, const Terrain& terrain, const Obsta
 // The initial position (TEXT steps a-h, listing L2221-2387), exposed for tests.
 State initial_position(const Vehicle& vehicle, const Geometry& geometry, const Options& options);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

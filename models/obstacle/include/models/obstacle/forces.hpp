@@ -1,5 +1,5 @@
 // FORCES / CALFUN / NFORCE [L3151-3567]: quasi-static equilibrium of the vehicle at one position
-// and the summed tractive force FSUM (ALGORITHM.md Sec. 8).
+// and the summed tractive force FSUM.
 //
 // Axes: vehicle-fixed ground-parallel ("superscript F"): origin at the hitch, x forward, z up,
 // parallel to the ground-fixed frame. Moments about the hitch, CCW positive. Forces on the vehicle.
@@ -12,11 +12,11 @@
 #include <array>
 
 #include "models/obstacle/eqsol.hpp"
-#include "models/obstacle/sincos_memo.hpp"
+#include "models/obstacle/detail/sincos_memo.hpp"
 #include "models/obstacle/state.hpp"
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 using ForceUnknowns = std::array<double, 6>;  // XN, unscaled
 
@@ -69,6 +69,10 @@ struct ForcesMemo {
     std::array<double, 6> scale{};
     EqsolSettings settings{};
     ForcesResult result{};
+    // settings.secant_start: the solution before the last one, and whether the last two solves
+    // had the same wheel states (then the next starts from their extrapolation).
+    ForceUnknowns before_last{};
+    bool secant_valid = false;
 };
 
 // FORCES: starting values and scaling as the listing, EQSOL, then CALFUN again at the returned
@@ -77,4 +81,4 @@ ForcesResult forces(const Vehicle& vehicle, const State& state,
                     const std::array<double, support_slots>& rolling_resistance, const ForceUnknowns& xn,
                     const EqsolSettings& settings, ForcesMemo* memo = nullptr);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

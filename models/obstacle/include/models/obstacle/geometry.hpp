@@ -1,5 +1,5 @@
 // OBGEOM: the obstacle polyline and the hub profiles (Figures II.A.3/4), and the geometry helpers
-// WHEEL1/WHEEL2/WHEEL3 (ALGORITHM.md Sec. 5-6).
+// WHEEL1/WHEEL2/WHEEL3.
 //
 // Ground-fixed ("primed") frame: origin at obstacle breakpoint 2 (the approach base corner of a
 // mound, the approach edge of a ditch) before the rotation by the predominant slope; x' forward
@@ -16,7 +16,7 @@
 
 #include "models/obstacle/vehicle.hpp"
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 inline constexpr int breakpoints = 10;
 inline constexpr int elements = 9;
@@ -108,4 +108,4 @@ struct Placement {
 Placement wheel2(const HubProfile& hub, const Geometry& geometry, int max_element, double distance_in,
                  double xp1, double zp1, int halvings, bool angle_snap = true);
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle

@@ -1,8 +1,8 @@
 // Every UNCERTAIN choice of the port that is switchable, with the listing's (legacy) value as the
-// default. See README.md "Uncertain readings" for the evidence behind each default.
+// default. See README.md "Readings of the OCR and gaps" for the evidence behind each default.
 #pragma once
 
-namespace sweep::obstacle {
+namespace sweep::models::obstacle {
 
 enum class ToleranceMode { legacy, tight };
 
@@ -24,4 +24,4 @@ struct Options {
     int max_state_passes = 20;       // cap on MOVEB's bogie/spridler re-solve passes (U17 termination)
 };
 
-}  // namespace sweep::obstacle
+}  // namespace sweep::models::obstacle
