@@ -9,6 +9,9 @@
 #if SWEEP_HAVE_OBSTACLE
 #include "models/obstacle/plugin.hpp"
 #endif
+#if SWEEP_HAVE_COMMAND
+#include "models/command/plugin.hpp"
+#endif
 
 namespace sweep::models {
 
@@ -22,6 +25,9 @@ std::vector<std::shared_ptr<const Model>> all_models() {
 #endif
 #if SWEEP_HAVE_TRAIN
     models.push_back(make_train_model());
+#endif
+#if SWEEP_HAVE_COMMAND
+    models.push_back(make_command_model());
 #endif
     return models;
 }

@@ -231,7 +231,15 @@ std::string rebase(const std::string& input_pointer, const Axis* axis, std::size
 }  // namespace
 
 std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& registry) {
-    if (auto model = registry.find(study.model)) return model;
+    if (auto model = registry.find(study.model)) {
+        try {
+            auto own = model->for_study(study.base, std::filesystem::absolute(study.file).parent_path());
+            return own ? own : model;
+        } catch (const InputError& e) {
+            auto [where, pointer] = study.locate("/base" + e.pointer());
+            throw FileInputError(where.string(), pointer, e.message());
+        }
+    }
     std::vector<std::string> names;
     std::string list;
     for (const auto& m : registry.models()) {

@@ -219,6 +219,17 @@ public:
 
     // Default for the per-run time budget, in seconds (overridable per study).
     virtual double default_time_budget_s() const { return 600.0; }
+
+    // A model whose declarations come from the study itself (the `command` model runs an external
+    // program whose outputs the study declares) returns a model specialised for the study: the
+    // engine then validates, runs and stores the study with it. `base` is the study's base input,
+    // `study_dir` the study file's folder. nullptr (the default): this model serves every study.
+    // Throws InputError with a pointer relative to `base`.
+    virtual std::shared_ptr<const Model> for_study(const json& base, const std::filesystem::path& study_dir) const {
+        (void)base;
+        (void)study_dir;
+        return nullptr;
+    }
 };
 
 inline std::string_view to_string(Outcome outcome) {
