@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/python3 -S
 """A stand-in for a high-fidelity obstacle-crossing simulator, to show the `command` model.
 
 It talks to sweep the way a Chrono-style executable would: it reads the run's input from a JSON file

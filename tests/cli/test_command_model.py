@@ -5,15 +5,17 @@ are failed runs with the reason and stderr's last lines; argv never passes throu
 child's environment is explicit; -j2 is bit-identical to -j1; SIGKILL then --resume completes."""
 import json
 import os
+import shutil
 import signal
 import stat
 import subprocess
+import sys
 import time
 import unittest
 
 import h5py
 
-from support import read_runs, SWEEP, TempDirTest, run
+from support import read_runs, SOURCE_DIR, SWEEP, TempDirTest, run
 
 SIM = r'''#!/usr/bin/python3 -S
 import json, math, os, signal, subprocess, sys, time
@@ -208,6 +210,40 @@ class Security(CommandStudy):
         self.run_study(study, "inherit", check=0, env=dict(self.env, SWEEP_KEEP_WORKDIRS="1", SWEEP_TEST_SECRET="hunter2"))
         env = self.stdout_of_kept()["env"]
         self.assertEqual((env["SWEEP_TEST_SECRET"], env["OMP_NUM_THREADS"]), ("hunter2", "1"))
+
+
+class ShardsAndExample(CommandStudy):
+    def test_shards_merged_equal_one_run(self):
+        study = self.study([{"param": "x", "linspace": {"start": 0.0, "stop": 2.0, "num": 9}}])
+        path = self.write_study("s.json", study)
+        parts = [self.path(f"part{k}.h5") for k in (0, 1, 2)]
+        for k, part in enumerate(parts):
+            self.sweep(["run", path, "-o", part, "-q", "--shard", f"{k}/3"], check=0)
+        self.sweep(["merge", self.path("merged.h5"), *parts], check=0)
+        _, whole = self.run_study(study, "whole", check=0)
+        with h5py.File(self.path("merged.h5")) as a, h5py.File(whole) as b:
+            for name in ("x", "y", "z", "status"):
+                self.assertEqual(a["runs/" + name][()].tobytes(), b["runs/" + name][()].tobytes(), name)
+
+    def test_the_example_study_runs_its_stand_in_simulator(self):
+        configs = os.path.join(SOURCE_DIR, "configs")
+        shutil.copytree(os.path.join(configs, "command"), self.path("command"))
+        shutil.copy(os.path.join(configs, "command-crossing-sim.json"), self.path("example.json"))
+        self.sweep(["run", self.path("example.json"), "-o", self.path("example.h5"), "-q", "-j", "2"], check=0)
+        sys.path.insert(0, self.path("command"))
+        import crossing_sim
+        with open(self.path("example.json")) as f:
+            vehicle = json.load(f)["base"]["vehicle"]
+        with h5py.File(self.path("example.h5")) as f:
+            self.assertEqual(len(f["runs/run_id"]), 72)
+            self.assertTrue((f["runs/status"][()] == 0).all())
+            self.assertEqual(f["runs/clrmin_in"].attrs["units"], "in")
+            for r in (0, 35, 71):
+                obstacle = {"height_in": f["runs/obstacle.height_in"][r], "approach_angle_deg": f["runs/obstacle.approach_angle_deg"][r],
+                            "width_in": f["runs/obstacle.width_in"][r]}
+                expected = crossing_sim.crossing(vehicle, obstacle)
+                for name in ("clrmin_in", "foomax_lb", "foo_lb"):
+                    self.assertEqual(f["runs/" + name][r], expected[name], (r, name))
 
 
 class KillAndResume(CommandStudy):

@@ -12,10 +12,10 @@ std::vector<ParameterDecl> command_parameters() {
     d.push_back(any("command.argv[]").doc("one argument"));
     d.push_back(boolean("command.shell").by_default(false).doc("true: argv is one command line that /bin/sh -c runs"));
     d.push_back(string("command.workdir").by_default("per-run").one_of({"per-run"}).doc("each run in its own new folder"));
-    d.push_back(object("command.input").doc("{\"json\": FILE} (the run's input as JSON) or {\"template\": T, \"file\": FILE}"));
+    d.push_back(object("command.input").by_default(json::object()).doc("none ({}), {\"json\": FILE} (the run's input as JSON) or {\"template\": T, \"file\": FILE}"));
     d.push_back(object("command.outputs").doc("{\"json\": FILE}, {\"key_value\": FILE} or {\"stdout\": \"last_line\"}"));
     d.push_back(number("command.timeout_s", "s").by_default(600.0).above(0).doc("the program's time limit (its process group is killed)"));
-    d.push_back(object("command.env").doc("environment variables added to PATH, HOME and LANG (values may hold {placeholders})"));
+    d.push_back(object("command.env").by_default(json::object()).doc("environment variables added to PATH, HOME and LANG (values may hold {placeholders})"));
     d.push_back(boolean("command.inherit_env").by_default(false).doc("true: the child gets sweep's whole environment too"));
     d.push_back(object("command.declare").doc("{\"outputs\": [{\"name\", \"unit\", \"description\"}, ...]}: the columns of /runs"));
     return d;

@@ -148,7 +148,7 @@ private:
         return [&model_input, workdir, input_file](const std::string& key) -> std::optional<std::string> {
             if (key == "workdir") return workdir.string();
             if (key == "name") return workdir.filename().string();
-            if (key == "input_file") return (workdir / input_file).string();
+            if (key == "input_file") return input_file.empty() ? std::nullopt : std::optional((workdir / input_file).string());
             return value_text(model_input, key);
         };
     }

@@ -25,6 +25,7 @@ std::string local_file(const InputView& in, std::string_view key) {
 void read_input(const InputView& command, CommandSpec& spec) {
     if (!command.has("input")) return;
     const InputView input = command.object("input");
+    if (input.json().empty()) return;  // {}: the program reads no input file
     input.only({"json", "template", "file"});
     if (input.has("json") == input.has("template")) input.fail("expected exactly one of \"json\" or \"template\"");
     if (input.has("json")) {
