@@ -5,6 +5,7 @@ are failed runs with the reason and stderr's last lines; argv never passes throu
 child's environment is explicit; -j2 is bit-identical to -j1; SIGKILL then --resume completes."""
 import json
 import os
+import re
 import shutil
 import signal
 import stat
@@ -123,6 +124,26 @@ class Outputs(CommandStudy):
         _, out = self.run_study(study, "tmpl", check=0)
         import math
         self.assertEqual(read_runs(out)[2]["y"].tolist(), [2.5 * 2.5 + math.sin(2.5), 1e-7 * 1e-7 + math.sin(1e-7)])
+
+    def test_a_changed_template_or_program_is_another_identity(self):
+        with open(self.path("sim.tmpl"), "w") as f:
+            f.write("{{\"x\": {x}}}\n")
+        study = self.study([{"param": "x", "values": [1, 2]}], {"input": {"template": "sim.tmpl", "file": "sim.in"}})
+        _, out = self.run_study(study, "id", check=0)
+        self.sweep(["run", self.path("id.json"), "-o", out, "-q", "--resume"], check=0)  # complete: nothing to do
+        version = r"model command 1\.0\.0\+template\.(?P<t{0}>[0-9a-f]{{16}})\+program\.(?P<p{0}>[0-9a-f]{{16}})"
+        for name, edit in (("sim.tmpl", "{{\"x\": {x}, \"mode\": \"ok\"}}\n"), ("sim.py", SIM + "# rebuilt\n")):
+            with open(self.path(name), "w") as f:
+                f.write(edit)
+            r = self.sweep(["run", self.path("id.json"), "-o", out, "-q", "--resume"], check=2)
+            m = re.fullmatch(f"sweep: {re.escape(out)}: was written by {version.format(0)}, this study runs {version.format(1)}; "
+                             "cannot resume: rerun with --force to start over\n", r.stderr)
+            self.assertIsNotNone(m, r.stderr)
+            changed = {"sim.tmpl": ("t0", "t1"), "sim.py": ("p0", "p1")}[name]
+            kept = {"sim.tmpl": ("p0", "p1"), "sim.py": ("t0", "t1")}[name]
+            self.assertNotEqual(m[changed[0]], m[changed[1]], name)
+            self.assertEqual(m[kept[0]], m[kept[1]], name)
+            self.sweep(["run", self.path("id.json"), "-o", out, "-q", "--force"], check=0)
 
     def test_a_template_outside_the_study_folder_is_refused(self):
         os.mkdir(self.path("sub"))

@@ -23,7 +23,8 @@ namespace {
 using namespace sweep::models::command;
 namespace fs = std::filesystem;
 
-// FNV-1a of the run's input: a work folder's name that does not depend on the thread count.
+// FNV-1a 64 in hex: a run's work folder's name (of its input: the same whatever the thread count),
+// a template's or a program's fingerprint.
 std::string input_hash(const std::string& text) {
     std::uint64_t h = 1469598103934665603ull;
     for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
@@ -79,11 +80,12 @@ public:
             template_name_ = spec.template_name;
             template_text_ = read_template(study_dir_, template_name_);
         }
+        version_ = study_version(spec);
         specialised_ = true;
     }
 
     std::string_view name() const override { return "command"; }
-    std::string_view version() const override { return "1.0.0"; }
+    std::string_view version() const override { return version_; }
     std::string_view description() const override { return "any simulator executable: argv, input file and outputs declared in the study"; }
     const std::vector<ParameterDecl>& parameters() const override { return parameters_; }
     const std::vector<OutputDecl>& outputs() const override { return outputs_; }
@@ -133,6 +135,21 @@ public:
     }
 
 private:
+    // The model's version and what the runs' numbers depend on beyond the study's text: the
+    // template and a program named by path (a changed one is another identity: no resume mixes
+    // the old program's results with the new one's). A program found on PATH is not hashed.
+    std::string study_version(const CommandSpec& spec) const {
+        std::string version = "1.0.0";
+        if (!template_text_.empty()) version += "+template." + input_hash(template_text_);
+        const std::string program = spec.shell ? std::string() : spec.argv.front();
+        if (program.find('/') == std::string::npos || program.find('{') != std::string::npos) return version;
+        std::ifstream in(fs::path(program).is_absolute() ? fs::path(program) : study_dir_ / program, std::ios::binary);
+        if (!in) return version;  // check() reports a missing program, with its pointer
+        std::ostringstream bytes;
+        bytes << in.rdbuf();
+        return version + "+program." + input_hash(bytes.str());
+    }
+
     CommandSpec checked_spec(const json& input) const {
         if (!specialised_) throw InputError("/command", "the command model runs only inside a study (its declarations come from it)");
         if (!input.contains("command")) throw InputError("/command", "missing required field (expected the program to run)");
@@ -186,6 +203,7 @@ private:
     std::vector<OutputDecl> outputs_;
     fs::path study_dir_;
     std::string template_name_, template_text_;
+    std::string version_ = "1.0.0";
     bool specialised_ = false;
 };
 
