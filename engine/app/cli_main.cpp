@@ -9,9 +9,9 @@
 
 #include "cli.hpp"
 #include "data_dir.hpp"
-#include "did_you_mean.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
+#include "sweep/input.hpp"
 #include "sweep/provenance.hpp"
 #include "sweep/validate.hpp"
 
@@ -29,7 +29,7 @@ CLI::App* command_named(CLI::App& app, const std::string& name) {
 }
 
 std::string suggestion(const std::string& typed, const std::vector<std::string>& names) {
-    const auto best = closest_name(typed, names);
+    const auto best = did_you_mean(typed, names);
     return best ? "; did you mean '" + *best + "'?" : "";
 }
 

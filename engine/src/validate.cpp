@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include "mistakes.hpp"
+#include "parallel_check.hpp"
 #include "sweep/error.hpp"
 #include "sweep/input.hpp"
 #include "sweep/parameter_builder.hpp"
@@ -139,45 +141,6 @@ void check_value(const ParameterDecl& decl, const json& value, const std::string
     }
 }
 
-// The mistakes of one pass over a study, so that all of them (up to `limit`) are reported at once.
-class Mistakes {
-public:
-    static constexpr std::size_t limit = 20;
-    void add(const InputError& e) {
-        for (const auto& known : errors_)  // one mistake a place (sampled values share theirs)
-            if (known.pointer() == e.pointer()) return;
-        if (errors_.size() < limit) errors_.push_back(e);
-        else ++dropped_;
-    }
-    // Runs `check`, keeping its InputError instead of letting it end the pass; false if it threw.
-    template <class Check>
-    bool collect(Check&& check) {
-        try {
-            check();
-            return true;
-        } catch (const InputError& e) {
-            add(e);
-            return false;
-        }
-    }
-    // The first mistake, carrying the others, in the file each sits in.
-    [[noreturn]] void raise(const Study& study) const {
-        std::vector<std::string> others;
-        for (std::size_t i = 1; i < errors_.size(); ++i) {
-            auto [where, pointer] = study.locate(errors_[i].pointer());
-            others.push_back(FileInputError(where.string(), pointer, errors_[i].message()).what());
-        }
-        if (dropped_) others.push_back(std::to_string(dropped_) + " more mistakes not shown (the first " + std::to_string(limit) + " are)");
-        auto [where, pointer] = study.locate(errors_.front().pointer());
-        throw FileInputError(where.string(), pointer, errors_.front().message()).with_also(std::move(others));
-    }
-    bool empty() const { return errors_.empty(); }
-
-private:
-    std::vector<InputError> errors_;
-    std::size_t dropped_ = 0;
-};
-
 // Walks a (partial) model input whose root sits at `pattern`, checking every leaf; a bad leaf is
 // noted in `mistakes` and the walk goes on.
 void walk(const Declarations& decls, const json& node, const std::string& pattern, const std::string& display,
@@ -254,50 +217,6 @@ std::shared_ptr<const Model> resolve_model(const Study& study, const Registry& r
     message += " (expected one of: " + list + ")";
     throw FileInputError(study.file.string(), "/model", message);
 }
-
-namespace {
-
-// Runs `chunk(begin, end, go_on)` over values 1..n-1, in chunks of 16 claimed by `threads`
-// threads. `chunk` checks its values in order while go_on(k) says to and throws at the first bad
-// one. The exception rethrown is the lowest value's, as a serial loop would find it, whatever the
-// threads or their timing. Plain threads for this one-off section: ThreadSanitizer sees them whole
-// (TBB's partitioner, inlined here, reports races with the uninstrumented libtbb).
-template <class Chunk>
-void check_in_parallel(unsigned threads, std::size_t n, Chunk&& chunk) {
-    constexpr std::size_t chunk_size = 16;
-    std::mutex mutex;  // guards `failure` and the stores to lowest_failure
-    std::exception_ptr failure;
-    std::atomic<std::size_t> lowest_failure{n};
-    std::atomic<std::size_t> next{1};
-    auto work = [&] {
-        for (;;) {
-            const std::size_t begin = next.fetch_add(chunk_size);
-            if (begin >= n || begin >= lowest_failure.load()) return;
-            std::size_t current = begin;
-            auto go_on = [&](std::size_t k) {
-                current = k;
-                return k < lowest_failure.load();  // values past a known failure need no check
-            };
-            try {
-                chunk(begin, std::min(n, begin + chunk_size), go_on);
-            } catch (...) {
-                std::lock_guard lock(mutex);
-                if (current < lowest_failure.load()) {
-                    failure = std::current_exception();
-                    lowest_failure.store(current);
-                }
-            }
-        }
-    };
-    const std::size_t chunks = n > 1 ? (n - 2) / chunk_size + 1 : 0;
-    std::vector<std::thread> helpers;
-    for (std::size_t t = 1; t < std::min<std::size_t>(threads, chunks); ++t) helpers.emplace_back(work);
-    work();
-    for (auto& helper : helpers) helper.join();
-    if (failure) std::rethrow_exception(failure);
-}
-
-}  // namespace
 
 const ParameterDecl* find_declaration(const Model& model, const ParamPath& path) {
     const Declarations decls(model);
