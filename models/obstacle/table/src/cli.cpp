@@ -68,7 +68,7 @@ int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& 
                    std::ostream& err) {
     CLI::App app{"Write an obstacle study's results as the legacy NRMM/OBS78B table text", "sweep nrmm-table"};
     std::string results_file, output_file;
-    app.add_option("OUT.h5", results_file, "results file of an obstacle study")->required();
+    app.add_option("OUT.h5", results_file, "results file of an obstacle-table study (the obstacle model, or any study with its three outputs)")->required();
     bool allow_flagged = false;
     app.add_option("-o,--output", output_file, "write the table here (default: standard output)");
     app.add_flag("--allow-flagged", allow_flagged,

@@ -49,7 +49,7 @@ std::vector<double> parameter_values(const ResultsTable& results, const std::str
 
 const std::vector<double>& output_column(const ResultsTable& results, const std::string& file, const std::string& name) {
     if (const auto* column = results.column(name)) return *column;
-    throw FileInputError(file, "/runs/" + name, "column missing (expected the obstacle model's output " + name + ")");
+    throw FileInputError(file, "/runs/" + name, "column missing (expected the table output " + name + ")");
 }
 
 // Distinct values in order of first appearance, and each row's index into them.
@@ -139,11 +139,30 @@ std::vector<std::string> unreliable_cells(const ResultsTable& results, const std
     return cells;
 }
 
-NrmmTable table_from_results(const ResultsTable& results, const std::string& file) {
-    if (results.model != "obstacle") {
-        throw FileInputError(file, "/study", "results of model '" + results.model +
-                                                 "': nrmm-table needs an obstacle study (model \"obstacle\")");
+// Any study whose runs output the three table columns, in NRMM's units, over the obstacle grid
+// will do: the obstacle model's, or an external simulator's (a command study declaring them).
+void check_table_outputs(const ResultsTable& results, const std::string& file) {
+    const std::pair<const char*, const char*> wanted[] = {{"clrmin_in", "in"}, {"foomax_lb", "lb"}, {"foo_lb", "lb"}};
+    for (const auto& [name, unit] : wanted) {
+        std::size_t c = 0;
+        while (c < results.columns.size() && results.columns[c] != name) ++c;
+        if (c == results.columns.size()) {
+            if (results.model == "obstacle") continue;  // output_column says which is missing
+            throw FileInputError(file, "/runs/" + std::string(name),
+                                 "results of model '" + results.model + "' have no output " + name +
+                                     ": nrmm-table needs runs that output clrmin_in [in], foomax_lb [lb] and foo_lb [lb] over "
+                                     "obstacle.height_in, obstacle.approach_angle_deg and obstacle.width_in (the obstacle "
+                                     "model's, or a command study that declares them)");
+        }
+        if (c < results.units.size() && results.units[c] != unit) {
+            throw FileInputError(file, "/runs/" + std::string(name),
+                                 "unit \"" + results.units[c] + "\", expected \"" + unit + "\" (NRMM's table is in inches and pounds)");
+        }
     }
+}
+
+NrmmTable table_from_results(const ResultsTable& results, const std::string& file) {
+    check_table_outputs(results, file);
     const std::size_t rows = results.run_id.size();
     if (rows == 0) throw FileInputError(file, "/runs", "no runs: nothing to tabulate");
 

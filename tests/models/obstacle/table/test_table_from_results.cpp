@@ -124,11 +124,21 @@ std::string error_of(const ResultsTable& r) {
 TEST(TableFromResults, ErrorsSayWhatIsWrong) {
     ResultsTable r = grid_results(false);
     r.model = "train";
-    EXPECT_EQ(error_of(r), "out.h5: /study: results of model 'train': nrmm-table needs an obstacle study (model \"obstacle\")");
+    r.columns[3] = "clearance";
+    EXPECT_EQ(error_of(r), "out.h5: /runs/clrmin_in: results of model 'train' have no output clrmin_in: nrmm-table needs runs "
+                           "that output clrmin_in [in], foomax_lb [lb] and foo_lb [lb] over obstacle.height_in, "
+                           "obstacle.approach_angle_deg and obstacle.width_in (the obstacle model's, or a command study that "
+                           "declares them)");
+
+    r = grid_results(false);
+    r.model = "command";  // an external simulator with the three outputs: a table like any other
+    EXPECT_EQ(error_of(r), "(no error)");
+    r.units[4] = "N";
+    EXPECT_EQ(error_of(r), "out.h5: /runs/foomax_lb: unit \"N\", expected \"lb\" (NRMM's table is in inches and pounds)");
 
     r = grid_results(false);
     r.columns[3] = "clearance";
-    EXPECT_EQ(error_of(r), "out.h5: /runs/clrmin_in: column missing (expected the obstacle model's output clrmin_in)");
+    EXPECT_EQ(error_of(r), "out.h5: /runs/clrmin_in: column missing (expected the table output clrmin_in)");
 
     r = grid_results(false);
     r.columns[2] = "something_else";
