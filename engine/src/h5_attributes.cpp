@@ -1,6 +1,7 @@
 // Attributes: the units, roles and provenance every results file carries.
 #include "h5.hpp"
 
+#include <algorithm>
 #include <optional>
 
 namespace sweep::h5 {
