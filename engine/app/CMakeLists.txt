@@ -19,6 +19,7 @@ set_target_properties(sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 # cmake --install build --prefix P: P/bin/sweep, its Python scripts and module, the example studies
 install(TARGETS sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot.py DESTINATION ${SWEEP_INSTALL_PYTHON_DIR})
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_xy.py ${PROJECT_SOURCE_DIR}/scripts/sweep_results.py
-        DESTINATION ${SWEEP_INSTALL_PYTHON_DIR})
+# plot.py's helpers (plot_xy.py, plot_sensitivity.py, ...) and the loader it imports
+file(GLOB plot_helpers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/plot_*.py)
+install(FILES ${plot_helpers} ${PROJECT_SOURCE_DIR}/scripts/sweep_results.py DESTINATION ${SWEEP_INSTALL_PYTHON_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sweep/configs)

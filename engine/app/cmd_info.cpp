@@ -104,23 +104,16 @@ void info(const std::string& path, bool failures) {
               << (attr("git_dirty") == "1" ? " (dirty)" : "") << ", " << attr("compiler") << " " << attr("build_type") << '\n';
     std::cout << "command    " << printable(attr("command_line")) << '\n';
 
-    const ResultsTable table = read_table(path);
-    if (const auto* wall = table.column("wall_s")) {
-        std::vector<std::size_t> order(wall->size());
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::erase_if(order, [&](std::size_t i) { return !((*wall)[i] >= 0); });
-        const std::size_t top = std::min<std::size_t>(5, order.size());
-        std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(top), order.end(),
-                          [&](std::size_t a, std::size_t b) { return (*wall)[a] > (*wall)[b]; });
+    if (const auto slowest = slowest_runs(path, 5); !slowest.empty()) {
         std::cout << "slowest   ";
-        for (std::size_t k = 0; k < top; ++k) std::cout << " run " << table.run_id[order[k]] << " " << (*wall)[order[k]] << " s;";
+        for (const auto& [id, wall] : slowest) std::cout << " run " << id << " " << wall << " s;";
         std::cout << '\n';
     }
     std::cout << "columns (" << s.columns.size() << ")\n";
     for (const auto& c : s.columns) {
         std::cout << "  " << printable(c.name) << " [" << printable(c.units) << "] " << c.role << ": " << printable(c.description) << '\n';
     }
-    if (failures) print_reasons(table, s.failed, s.flagged);
+    if (failures) print_reasons(read_table(path), s.failed, s.flagged);  // the user asked: the whole table
 }
 
 }  // namespace

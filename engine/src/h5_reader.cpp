@@ -174,4 +174,29 @@ ResultsTable read_table(const fs::path& path) {
     return t;
 }
 
+std::vector<std::pair<std::int64_t, double>> slowest_runs(const fs::path& path, std::size_t n) {
+    auto o = open_results(path);
+    std::vector<std::pair<std::int64_t, double>> top;  // kept sorted, slowest first
+    if (!h5::exists(o.runs.id(), "wall_s") || !h5::exists(o.runs.id(), "run_id")) return top;
+    h5::Handle wall = open_dataset(o.runs.id(), "wall_s", path.string() + ": /runs/wall_s");
+    h5::Handle ids = open_dataset(o.runs.id(), "run_id", path.string() + ": /runs/run_id");
+    const std::uint64_t rows = std::min(h5::length(wall.id()), h5::length(ids.id()));
+    std::vector<double> w;
+    std::vector<std::int64_t> id;
+    for (std::uint64_t first = 0; first < rows; first += 65536) {
+        const auto count = std::min<std::uint64_t>(65536, rows - first);
+        w.resize(count);
+        id.resize(count);
+        h5::read_rows(wall.id(), h5::Type::f64, first, count, w.data(), path.string() + ": /runs/wall_s");
+        h5::read_rows(ids.id(), h5::Type::i64, first, count, id.data(), path.string() + ": /runs/run_id");
+        for (std::size_t i = 0; i < count; ++i) {
+            if (!(w[i] >= 0) || (top.size() == n && w[i] <= top.back().second)) continue;
+            auto at = std::find_if(top.begin(), top.end(), [&](const auto& t) { return w[i] > t.second; });
+            top.insert(at, {id[i], w[i]});
+            if (top.size() > n) top.pop_back();
+        }
+    }
+    return top;
+}
+
 }  // namespace sweep

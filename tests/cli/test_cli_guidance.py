@@ -2,7 +2,9 @@
 import subprocess
 import unittest
 
-from support import SWEEP, run
+import h5py
+
+from support import SWEEP, TempDirTest, run
 
 
 class MistypesTest(unittest.TestCase):
@@ -42,6 +44,19 @@ class MistypesTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertNotIn("unknown option", r.stderr)
         self.assertIn("required", r.stderr)
+
+
+class InfoTest(TempDirTest):
+    def test_slowest_runs_come_from_the_file_slowest_first(self):
+        study = self.write_study("s.json", {"model": "oscillator", "axes": [{"param": "sleep_s", "values": [0, 0.3, 0.1, 0.2]}]})
+        out = self.path("out.h5")
+        run(["run", study, "-o", out, "-q", "-j", "1"], check=0)
+        with h5py.File(out, "r") as f:
+            wall = dict(zip(f["runs/run_id"][()], f["runs/wall_s"][()]))
+        line = next(l for l in run(["info", out], check=0).stdout.splitlines() if l.startswith("slowest"))
+        expected = sorted(wall, key=lambda k: -wall[k])
+        self.assertEqual([int(w) for w in line.split()[2::4]], [int(k) for k in expected])
+        self.assertEqual(expected[:3], [1, 3, 2])
 
 
 class VersionTest(unittest.TestCase):

@@ -26,9 +26,11 @@ class CommandTable(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(table) as f:
                 lines = f.read().splitlines()
-            self.assertEqual(lines[0].split(), ["CLRMIN", "FOOMAX", "FOO", "HOVALS", "AVALS", "WVALS"])
-            self.assertEqual(lines[1].split(), ["INCHES", "POUNDS", "POUNDS", "INCHES", "RADIANS", "INCHES"])
-            rows = [l.split() for l in lines[2:] if l.strip() and l.split()[0][0] in "-0123456789"]
+            self.assertEqual([l.strip() for l in lines[:6]], ["NOHGT", "3", "NANG", "8", "NWDTH", "3"])
+            header = next(i for i, l in enumerate(lines) if l.split()[:1] == ["CLRMIN"])
+            self.assertEqual(lines[header].split(), ["CLRMIN", "FOOMAX", "FOO", "HOVALS", "AVALS", "WVALS"])
+            self.assertEqual(lines[header + 1].split(), ["INCHES", "POUNDS", "POUNDS", "INCHES", "RADIANS", "INCHES"])
+            rows = [l.split() for l in lines[header + 2:] if l.strip()]
             self.assertEqual(len(rows), 72)
             with h5py.File(out, "r") as f:
                 clrmin = f["runs/clrmin_in"][()]

@@ -25,7 +25,7 @@ class Install(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             sweep = os.path.join(prefix, "bin", "sweep")
             python_dir = os.path.join(prefix, "share", "sweep", "python")
-            for name in ("plot.py", "plot_xy.py", "sweep_results.py"):
+            for name in ("plot.py", "plot_xy.py", "plot_sensitivity.py", "sweep_results.py"):
                 self.assertTrue(os.path.isfile(os.path.join(python_dir, name)), name)
 
             version = subprocess.run([sweep, "--version"], capture_output=True, text=True, check=True).stdout

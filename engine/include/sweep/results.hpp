@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -117,5 +118,8 @@ ResultsSummary read_summary(const std::filesystem::path& path);
 // process: a merge's parts are checked with one fork, not one each. Throws naming the first damaged.
 void check_not_damaged(const std::vector<std::filesystem::path>& files);
 ResultsTable read_table(const std::filesystem::path& path);  // numeric columns + failures
+// The `n` runs with the largest wall_s, slowest first, as (run_id, wall_s); read a block of rows at
+// a time, so a 10^7-run file costs no more memory than a small one. Empty without wall_s.
+std::vector<std::pair<std::int64_t, double>> slowest_runs(const std::filesystem::path& path, std::size_t n);
 
 }  // namespace sweep

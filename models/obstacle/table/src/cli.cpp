@@ -82,6 +82,7 @@ int run_nrmm_table(const std::vector<std::string>& args, const CommandServices& 
     }
 
     const ResultsTable results = services.load_results(results_file);
+    check_table_outputs(results, results_file);  // before the cells are named by their parameters
     if (!allow_flagged) refuse_unreliable(results, results_file);
     const std::string text = format_nrmm_table(table_from_results(results, results_file));
     if (target.empty()) out << text;

@@ -80,6 +80,9 @@ std::string format_table_row(const TableEntry& entry);
 // swept are taken from the study's "base". `file` names the results file in error messages.
 // Throws FileInputError(file, pointer, message) when the results are not one complete grid.
 NrmmTable table_from_results(const ResultsTable& results, const std::string& file);
+// Refuses a study whose runs lack clrmin_in [in], foomax_lb [lb] or foo_lb [lb], naming what is
+// needed (any model's study with the three will do, the obstacle model's or an external program's).
+void check_table_outputs(const ResultsTable& results, const std::string& file);
 
 // The cells an NRMM table must not carry as plain values: one line per failed, not-run or flagged
 // run, "height H in, angle A deg, width W in: <status> <code>: <reason>" (terrain order).
