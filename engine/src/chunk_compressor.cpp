@@ -46,6 +46,7 @@ bool deflate(const std::vector<unsigned char>& in, std::vector<unsigned char>& o
 }  // namespace
 
 std::uint64_t filtered_size(const std::vector<double>& values) {
+    if (values.empty()) return 0;  // (memcpy from an empty vector's null data is undefined)
     std::vector<unsigned char> raw(values.size() * sizeof(double)), out;
     std::memcpy(raw.data(), values.data(), raw.size());
     return deflate(shuffle(raw, sizeof(double)), out) ? out.size() : raw.size();
