@@ -1,11 +1,11 @@
 #include "run_inputs.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <limits>
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
+#include <mutex>
+#include <thread>
 
 #include "sweep/hash.hpp"
 #include "sweep/runner.hpp"
@@ -44,11 +44,25 @@ std::vector<std::string> Texts::texts(const std::vector<std::uint64_t>& run_ids,
         fill(0, run_ids.size());
         return out;
     }
-    tbb::task_arena arena(static_cast<int>(threads));
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, run_ids.size(), 256),
-                          [&](const tbb::blocked_range<std::size_t>& r) { fill(r.begin(), r.end()); });
-    });
+    // Plain threads claiming blocks of 256 rows: ThreadSanitizer sees them whole (TBB's partitioner,
+    // inlined here, reports races with the uninstrumented libtbb). Each row is written by one thread.
+    std::atomic<std::size_t> next{0};
+    std::mutex mutex;  // guards `failure`
+    std::exception_ptr failure;
+    auto work = [&] {
+        try {
+            for (std::size_t lo; (lo = next.fetch_add(256)) < run_ids.size();) fill(lo, std::min(run_ids.size(), lo + 256));
+        } catch (...) {
+            std::lock_guard lock(mutex);
+            if (!failure) failure = std::current_exception();
+            next = run_ids.size();
+        }
+    };
+    std::vector<std::thread> helpers;
+    for (unsigned t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    for (auto& helper : helpers) helper.join();
+    if (failure) std::rethrow_exception(failure);
     return out;
 }
 
