@@ -186,13 +186,7 @@ def describe_case(case):
     parts = []
     for key, value in case.items():
         if isinstance(value, list) and all(isinstance(v, str) for v in value):
-            runs = []
-            for v in value:
-                if runs and runs[-1][0] == v:
-                    runs[-1][1] += 1
-                else:
-                    runs.append([v, 1])
-            parts.append(" + ".join(f"{n}×{v}" if n > 1 else v for v, n in runs))
+            parts.append(plot_xy.names_digest(value))
         else:
             parts.append(f"{key.replace('_', ' ')} {value}")
     return ", ".join(parts)

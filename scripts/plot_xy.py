@@ -39,6 +39,17 @@ def describe(df, column, pretty, with_unit, unit_of):
     return with_unit(f"{text} {code}".strip(), unit)
 
 
+def names_digest(names):
+    """["a", "a", "a", "b"] -> "3×a + b": a list of names, runs counted."""
+    runs = []
+    for v in names:
+        if runs and runs[-1][0] == v:
+            runs[-1][1] += 1
+        else:
+            runs.append([v, 1])
+    return " + ".join(f"{n}×{v}" if n > 1 else v for v, n in runs)
+
+
 def short_value(value):
     """A legend text for one axis value: numbers as typed, lists of names as "3×a + b", other JSON
     cut to a short digest."""
@@ -52,13 +63,7 @@ def short_value(value):
     except ValueError:
         return text
     if isinstance(parsed, list) and parsed and all(isinstance(v, str) for v in parsed):
-        runs = []
-        for v in parsed:
-            if runs and runs[-1][0] == v:
-                runs[-1][1] += 1
-            else:
-                runs.append([v, 1])
-        return " + ".join(f"{n}×{v}" if n > 1 else v for v, n in runs)
+        return names_digest(parsed)
     if isinstance(parsed, (list, dict)):
         compact = json.dumps(parsed, separators=(",", ":"))
         return compact if len(compact) <= 24 else compact[:21] + "..."

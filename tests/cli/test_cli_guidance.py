@@ -64,7 +64,7 @@ class VersionTest(unittest.TestCase):
         r = run(["--version"], binary=SWEEP)
         self.assertEqual(r.returncode, 0, r.stderr)
         first, second = r.stdout.splitlines()[:2]
-        self.assertRegex(first, r"^sweep \d+\.\d+\.\d+ \(commit [0-9a-f]{7,40}|unknown")
+        self.assertRegex(first, r"^sweep \d+\.\d+\.\d+ \(commit (?:[0-9a-f]{7,40}|unknown)[;,]")
         self.assertIn(" build, ", first)
         for library in ("Eigen", "oneTBB", "HDF5", "nlohmann-json", "CLI11"):
             self.assertIn(library, second)
