@@ -55,6 +55,7 @@ foreach(model IN LISTS SWEEP_MODELS)
 endforeach()
 set(SWEEP_PRESENT_MODELS ${SWEEP_MODELS})
 add_subdirectory(models)
+include(cmake/sweep_package.cmake)  # find_package(sweep) for models built out of tree
 add_subdirectory(engine/app)
 
 if(SWEEP_BUILD_TESTS)

@@ -1,8 +1,13 @@
 # sweep_model_api: the narrow interface every model sees (headers + the JSON input reader). Its
 # headers live apart from the engine's (model_api/include): a model links only this library, so
 # including an engine header from a model does not compile.
+# Position-independent: a model plug-in (a shared library built out of tree against the installed
+# model API, sweep/plugin.hpp) links it.
+include(GNUInstallDirs)
 add_library(sweep_model_api STATIC model_api/src/input.cpp)
-target_include_directories(sweep_model_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/model_api/include)
+set_target_properties(sweep_model_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sweep_model_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/model_api/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(sweep_model_api PUBLIC nlohmann_json::nlohmann_json PRIVATE sweep_warnings)
 target_compile_features(sweep_model_api PUBLIC cxx_std_20)
 

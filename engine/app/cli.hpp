@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,8 @@ void report_warnings(const std::vector<ValidationWarning>& warnings, bool strict
 // system or stream failure is bad input (2), anything else an internal error (4).
 int report_failure(const std::exception& e, std::ostream& err);
 
-// Entry point shared by the `sweep` binary and the test binary (which adds test models).
-int sweep_main(int argc, char** argv, const Registry& registry);
+// Entry point shared by the `sweep` binary and the test binary (which adds test models): the
+// registry is `built_in` plus the model plug-ins found (model_plugins.hpp).
+int sweep_main(int argc, char** argv, const std::vector<std::shared_ptr<const Model>>& built_in);
 
 }  // namespace sweep::cli

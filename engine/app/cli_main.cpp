@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <optional>
 
 #include <malloc.h>
 
@@ -9,6 +10,7 @@
 
 #include "cli.hpp"
 #include "data_dir.hpp"
+#include "model_plugins.hpp"
 #include "printable.hpp"
 #include "sweep/error.hpp"
 #include "sweep/input.hpp"
@@ -133,21 +135,9 @@ int report_failure(const std::exception& e, std::ostream& err) {
     return Exit::internal;
 }
 
-int sweep_main(int argc, char** argv, const Registry& registry) {
-    // Freed memory stays with malloc for reuse instead of going back to the kernel: every HDF5 file
-    // opened callocs a ~0.5 MB metadata cache and every compressed chunk a ~0.25 MB zlib state, and
-    // each reuse of returned pages costs a page fault (several µs on a VM): ~900 of them in a
-    // 10^4-run study. The peak RSS does not change (the blocks are reused, not added).
-    mallopt(M_MMAP_THRESHOLD, 8 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    Context context{registry, {}};
-    // Provenance is JSON and HDF5 text: bytes that are not UTF-8 (a path may hold any) become U+FFFD.
-    auto utf8 = [](const std::string& s) {
-        return nlohmann::json::parse(nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)).get<std::string>();
-    };
-    for (int i = 0; i < argc; ++i) context.command_line += (i ? " " : "") + utf8(argv[i]);
+namespace {
 
-    CLI::App app{"sweep: parallel parametric sweeps of the OBS78B obstacle, DYMOL and train action models"};
+void setup_commands(CLI::App& app, Context& context) {
     app.require_subcommand(1);
     app.set_version_flag("--version", version_text, "print the version, commit and build, then exit");
     setup_run(app, context);
@@ -164,20 +154,44 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_analyze(app, context);
     setup_summarize(app, context);
     setup_model_commands(app, context);
+}
 
+}  // namespace
+
+int sweep_main(int argc, char** argv, const std::vector<std::shared_ptr<const Model>>& built_in) {
+    // Freed memory stays with malloc for reuse instead of going back to the kernel: every HDF5 file
+    // opened callocs a ~0.5 MB metadata cache and every compressed chunk a ~0.25 MB zlib state, and
+    // each reuse of returned pages costs a page fault (several µs on a VM): ~900 of them in a
+    // 10^4-run study. The peak RSS does not change (the blocks are reused, not added).
+    mallopt(M_MMAP_THRESHOLD, 8 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // Provenance is JSON and HDF5 text: bytes that are not UTF-8 (a path may hold any) become U+FFFD.
+    auto utf8 = [](const std::string& s) {
+        return nlohmann::json::parse(nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)).get<std::string>();
+    };
+    std::string command_line;
+    for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + utf8(argv[i]);
     if (argc == 1) {
         std::cerr << "sweep: a command is required, e.g. sweep run STUDY.json (sweep --help lists them)\n";
         return Exit::bad_input;
     }
-    if (argv[1][0] != '-' && command_named(app, argv[1]) == nullptr) return unknown_command_exit(app, argv[1]);
+
+    CLI::App app{"sweep: parallel parametric sweeps of the OBS78B obstacle, DYMOL and train action models"};
+    std::optional<Registry> registry;
+    std::optional<Context> context;
     try {
+        // plug-ins first: their models' commands become subcommands (a broken plug-in is an error naming it)
+        registry.emplace(with_plugins(built_in));
+        context.emplace(Context{*registry, command_line});
+        setup_commands(app, *context);
+        if (argv[1][0] != '-' && command_named(app, argv[1]) == nullptr) return unknown_command_exit(app, argv[1]);
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return parse_error_exit(app, e, argc, argv);
     } catch (const std::exception& e) {
         return report_failure(e, std::cerr);
     }
-    return context.exit_code;
+    return context->exit_code;
 }
 
 }  // namespace sweep::cli

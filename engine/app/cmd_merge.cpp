@@ -118,6 +118,10 @@ void setup_merge(CLI::App& app, Context& context) {
         provenance["command_line"] = context.command_line;
         provenance["started_utc"] = utc_now_iso8601();
         provenance["merged_parts"] = static_cast<std::int64_t>(parts.size());
+        if (const auto* origin = context.registry.origin(study.model)) {
+            provenance["model_plugin"] = origin->file;
+            provenance["model_plugin_sha256"] = origin->sha256;
+        }
         std::vector<json> part_provenance;  // the parts' --reuse counts, summed for sweep info
         for (const auto& part : parts) part_provenance.push_back(read_summary(part).provenance);
         sum_reuse_provenance(provenance, part_provenance);

@@ -63,9 +63,21 @@ json describe(const Model& m) {
             {"commands", commands}};
 }
 
+// A plug-in's model also says which file it came from.
+json describe_in(const Model& m, const Registry& registry) {
+    json d = describe(m);
+    if (const auto* origin = registry.origin(m.name())) d["plugin"] = {{"file", origin->file}, {"sha256", origin->sha256}};
+    return d;
+}
+
 void print_text(const json& d) {
     std::cout << d["name"].get<std::string>() << " " << d["version"].get<std::string>() << ": " << d["description"].get<std::string>()
-              << "\n\nparameters (path, type, unit, default, range: meaning)\n";
+              << '\n';
+    if (d.contains("plugin")) {
+        std::cout << "plug-in " << d["plugin"]["file"].get<std::string>() << " (sha256 " << d["plugin"]["sha256"].get<std::string>()
+                  << ")\n";
+    }
+    std::cout << "\nparameters (path, type, unit, default, range: meaning)\n";
     for (const auto& p : d["parameters"]) {
         std::cout << "  " << p["path"].get<std::string>() << "  " << p["type"].get<std::string>() << "  ["
                   << p["unit"].get<std::string>() << "]  default " << (p["default"].is_null() ? "required" : p["default"].dump())
@@ -110,13 +122,15 @@ void setup_models(CLI::App& app, Context& context) {
     cmd->callback([name, format, &context] {
         if (name->empty()) {
             json all = json::array();
-            for (const auto& m : context.registry.models()) all.push_back(describe(*m));
+            for (const auto& m : context.registry.models()) all.push_back(describe_in(*m, context.registry));
             if (*format == "json") {
                 std::cout << all.dump(2) << '\n';
                 return;
             }
             for (const auto& m : context.registry.models()) {
-                std::cout << m->name() << "  " << m->version() << "  " << m->description() << '\n';
+                const auto* origin = context.registry.origin(m->name());
+                std::cout << m->name() << "  " << m->version() << "  " << m->description()
+                          << (origin ? " (plug-in " + origin->file + ")" : "") << '\n';
             }
             return;
         }
@@ -128,7 +142,7 @@ void setup_models(CLI::App& app, Context& context) {
             if (auto guess = did_you_mean(*name, names)) message += " (did you mean \"" + *guess + "\"?)";
             throw InputError("", message);
         }
-        const json d = describe(*model);
+        const json d = describe_in(*model, context.registry);
         if (*format == "json") std::cout << d.dump(2) << '\n';
         else print_text(d);
     });

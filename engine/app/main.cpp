@@ -1,7 +1,4 @@
 #include "cli.hpp"
 #include "models/register_all.hpp"
 
-int main(int argc, char** argv) {
-    const sweep::Registry registry(sweep::models::all_models());
-    return sweep::cli::sweep_main(argc, argv, registry);
-}
+int main(int argc, char** argv) { return sweep::cli::sweep_main(argc, argv, sweep::models::all_models()); }

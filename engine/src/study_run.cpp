@@ -151,8 +151,12 @@ RunnerOptions runner_options(const StudyRunRequest& request, const StudyRunHooks
     return options;
 }
 
-json session_provenance(const StudyRunRequest& request, const RunnerOptions& options) {
+json session_provenance(const StudyRunRequest& request, const RunnerOptions& options, const ModelOrigin* origin) {
     json provenance = build_provenance();
+    if (origin) {  // a model loaded from a plug-in: which file, which build of it
+        provenance["model_plugin"] = origin->file;
+        provenance["model_plugin_sha256"] = origin->sha256;
+    }
     provenance["command_line"] = request.command_line;
     provenance["threads"] = static_cast<std::int64_t>(resolve_threads(options.threads));
     provenance["shard"] = std::to_string(options.selection.shard_index) + "/" + std::to_string(options.selection.shard_count);
@@ -251,9 +255,9 @@ void reuse_stored_runs(ReuseStep& step, RunSinks& sinks, RunnerOptions& options,
 
 // Runs the study into the journal (or memory), then writes the results file; fills `outcome`.
 void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks, const StudyContext& context, const fs::path& out,
-                      StudyRunOutcome& outcome) {
+                      const ModelOrigin* origin, StudyRunOutcome& outcome) {
     RunnerOptions options = runner_options(request, hooks, context.selection);
-    json provenance = session_provenance(request, options);
+    json provenance = session_provenance(request, options, origin);
     RunSinks sinks;
     open_sinks(sinks, options, request, hooks, out, context, provenance);
     ReuseStep reuse;
@@ -326,7 +330,7 @@ StudyRunOutcome run_study_file(const StudyRunRequest& request, const Registry& r
     outcome.output = out;
     outcome.rows = context.selection.rows();
     if (complete_already(request, out, context, outcome)) return outcome;
-    run_and_assemble(request, hooks, context, out, outcome);
+    run_and_assemble(request, hooks, context, out, registry.origin(study.model), outcome);
     return outcome;
 }
 

@@ -6,6 +6,5 @@
 int main(int argc, char** argv) {
     auto models = sweep::models::all_models();
     models.push_back(sweep::models::make_oscillator_model());
-    const sweep::Registry registry(std::move(models));
-    return sweep::cli::sweep_main(argc, argv, registry);
+    return sweep::cli::sweep_main(argc, argv, models);
 }
