@@ -1,6 +1,7 @@
 // sweep run STUDY.json [-o OUT.h5] [-j N] [--force] [--shard K/N] [--quiet] [--fail-fast]
 // Parses the options and prints; the pipeline itself is the engine's (sweep/study_run.hpp).
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -44,6 +45,7 @@ struct RunArgs {
     double time_budget_s = 0.0;
     std::vector<std::string> reuse;
     bool reuse_failed = false;
+    bool keep_workdirs = false;
     StudyOverrides overrides;
 };
 
@@ -148,6 +150,9 @@ void run(const RunArgs& args, Context& context) {
     g_interrupted = false;
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
+    // The command model's documented switch, set before any thread starts: the engine passes no
+    // model-specific option to a run, and the model API stays as narrow as it is.
+    if (args.keep_workdirs) ::setenv("SWEEP_KEEP_WORKDIRS", "1", 1);
     ProgressPrinter printer(args.quiet, stderr);
     StudyRunHooks hooks;
     hooks.on_warnings = [&](const std::vector<ValidationWarning>& warnings) { report_warnings(warnings, args.strict); };
@@ -192,6 +197,8 @@ void setup_run(CLI::App& app, Context& context) {
         ->allow_extra_args(false);
     add_override_options(cmd, args->overrides);
     cmd->add_flag("--reuse-failed", args->reuse_failed, "with --reuse: copy failed and flagged runs too (else they are run again)");
+    cmd->add_flag("--keep-workdirs", args->keep_workdirs,
+                  "keep every run's work folder of a command-model study (as SWEEP_KEEP_WORKDIRS=1 does)");
     cmd->add_option("--time-budget", args->time_budget_s, "per-run time limit in s (default: the study's, else the model's)")
         ->check(CLI::PositiveNumber);
     cmd->callback([args, &context] { run(*args, context); });

@@ -233,6 +233,26 @@ class Security(CommandStudy):
         self.assertEqual((env["SWEEP_TEST_SECRET"], env["OMP_NUM_THREADS"]), ("hunter2", "1"))
 
 
+class KeepWorkdirs(CommandStudy):
+    def test_keep_workdirs_keeps_every_runs_folder(self):
+        study = self.study([{"param": "x", "values": [1, 2, 3]}])
+        self.run_study(study, "keep", ["--keep-workdirs"], check=0)
+        kept = self.kept()
+        self.assertEqual(len(kept), 3, kept)
+        xs = []
+        for folder in kept:
+            with open(os.path.join(self.work, folder, "input.json")) as f:
+                xs.append(json.load(f)["x"])
+            with open(os.path.join(self.work, folder, "out.json")) as f:
+                self.assertEqual(set(json.load(f)), {"y", "z"})
+            with open(os.path.join(self.work, folder, "stdout.txt")) as f:
+                self.assertNotIn("SWEEP_KEEP_WORKDIRS", json.loads(f.readline())["env"], "the program's environment stays explicit")
+        self.assertEqual(sorted(xs), [1, 2, 3])
+        shutil.rmtree(self.work)
+        self.run_study(study, "nokeep", check=0)
+        self.assertEqual(self.kept(), [], "without the flag the folders of successful runs go")
+
+
 class ShardsAndExample(CommandStudy):
     def test_shards_merged_equal_one_run(self):
         study = self.study([{"param": "x", "linspace": {"start": 0.0, "stop": 2.0, "num": 9}}])
