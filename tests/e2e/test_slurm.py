@@ -3,7 +3,8 @@
 and --tasks 20 past a MaxArraySize of 8 (each array task runs several shards in turn); the merged
 files equal a local `sweep run` of the same study. Hostile bytes in the binary's path,
 the study's name and output and -o run nothing and land every file where it belongs; bad
---partition and --time are refused before anything is written or queued."""
+--partition and --time are refused before anything is written or queued. A command-model study
+(the example simulator of configs/command/) runs on the array like a built-in model."""
 import os
 import re
 import shutil
@@ -14,7 +15,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "cli"))
 from slurm_cluster import SlurmCluster  # noqa: E402
-from support import TESTBIN, run  # noqa: E402
+from support import SOURCE_DIR, SWEEP, TESTBIN, run  # noqa: E402
 from test_engine_cli import GRID, data_columns  # noqa: E402
 from test_submit import hostile, tree  # noqa: E402
 
@@ -88,6 +89,34 @@ class Slurm(unittest.TestCase):
             kept = data_columns(out)
             for name in a:
                 self.assertEqual(a[name], kept[name], name)
+
+    def test_command_study_array_and_merge(self):
+        """The example command study (72 runs of configs/command/crossing_sim.py) on 3 array tasks:
+        the merged file equals a local single-process run, bit for bit, /tables included."""
+        with tempfile.TemporaryDirectory(prefix="sweep-slurm-command-") as work, SlurmCluster() as cluster:
+            shutil.copy(os.path.join(SOURCE_DIR, "configs", "command-crossing-sim.json"), work)
+            shutil.copytree(os.path.join(SOURCE_DIR, "configs", "command"), os.path.join(work, "command"))
+            study = os.path.join(work, "command-crossing-sim.json")
+            local = os.path.join(work, "local.h5")
+            run(["run", study, "-o", local, "-q", "-j", "1"], binary=SWEEP, check=0)
+            out = os.path.join(work, "merged.h5")
+            r = subprocess.run([SWEEP, "submit", study, "--slurm", "--tasks", "3", "--cpus-per-task", "1", "-o", out],
+                               env=cluster.env, capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            lines = dict(line.split(" job ", 1) for line in r.stdout.splitlines() if " job " in line)
+            array_id, merge_id = lines["array"].strip(), lines["merge"].split()[0]
+            self.assertEqual(set(cluster.wait_job(array_id)), {"COMPLETED"}, cluster.logs())
+            self.assertEqual(cluster.wait_job(merge_id), ["COMPLETED"], cluster.logs())
+            a, b = data_columns(local), data_columns(out)
+            self.assertEqual(sorted(a), sorted(b))
+            self.assertLessEqual({"clrmin_in", "foomax_lb", "foo_lb", "tables/command/clrmin_in"}, set(a), sorted(a))
+            self.assertEqual(a["status"], bytes(72), "every run ok")
+            for name in a:
+                self.assertEqual(a[name], b[name], name)
+            with open(f"{out}.slurm/merge.log") as f:
+                self.assertEqual(f.read(), f"sweep: merged 3 parts into {out}: 72 runs\n")
+            for k in range(3):
+                self.assertTrue(os.path.exists(f"{out}.slurm/part-{k}-of-3.h5"))
 
     def test_rejected_sbatch_is_an_error(self):
         with tempfile.TemporaryDirectory(prefix="sweep-slurm-study-") as work, SlurmCluster() as cluster:
