@@ -95,6 +95,7 @@ std::string version_text() {
     text += std::string("Eigen ") + build::eigen_version() + ", oneTBB " + build::tbb_version() + ", HDF5 " +
             build::hdf5_version() + ", nlohmann-json " + build::nlohmann_json_version() + ", CLI11 " + build::cli11_version();
     text += "\nPython scripts and module (plot.py, sweep_results.py): " + python_dir().string();
+    text += "\nModel plug-ins: " + installed_plugin_dir().string() + " and the folders in SWEEP_MODEL_PATH";
     return text;
 }
 

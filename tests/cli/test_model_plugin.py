@@ -66,6 +66,8 @@ class ModelPlugin(unittest.TestCase):
         return r
 
     def test_the_installed_sweep_runs_a_study_with_the_plugin(self):
+        version = self.sweep_run(["--version"]).stdout
+        self.assertIn(f"\nModel plug-ins: {self.prefix}/lib/sweep/models and the folders in SWEEP_MODEL_PATH\n", version)
         listed = self.sweep_run(["models"], model_path=self.models).stdout
         self.assertRegex(listed, r"(?m)^oscillator ")
         self.assertIn(f"plug-in {self.plugin}", self.sweep_run(["models", "oscillator"], model_path=self.models).stdout)
@@ -165,6 +167,12 @@ class ModelPlugin(unittest.TestCase):
         r = self.sweep_run(["models"], model_path=other_api, check=2)
         self.assertEqual(r.stderr, f"sweep: {other_api}: model plug-in built against model API version 999, but this sweep has "
                                    "model API version 1: rebuild it against this sweep (find_package(sweep) from its prefix)\n")
+        other_abi = self.compile_c("other_abi", "struct entry { unsigned api; const char* abi; void* make; };\n"
+                                                "static const struct entry e = {1, \"libc++\", 0};\n"
+                                                "const struct entry* sweep_model_plugin(void) { return &e; }\n")
+        r = self.sweep_run(["models"], model_path=other_abi, check=2)
+        self.assertEqual(r.stderr, f"sweep: {other_abi}: model plug-in built with the C++ library ABI \"libc++\", but this sweep "
+                                   "uses \"libstdc++ (C++11 ABI)\": rebuild it with the same compiler\n")
         no_entry = self.compile_c("no_entry", "int answer(void) { return 42; }\n")
         r = self.sweep_run(["run", "study.json"], model_path=no_entry, check=2)
         self.assertEqual(r.stderr, f"sweep: {no_entry}: not a sweep model plug-in: it exports no sweep_model_plugin() "
