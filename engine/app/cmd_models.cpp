@@ -36,13 +36,84 @@ std::string usual_text(const ParameterDecl& d) {
     return Range{d.usual_minimum, d.usual_maximum, false, false}.describe();
 }
 
+// What leaving out a parameter without a single default means, as the models' declarations say
+// it: the "absent: ..." or "default: ..." clause of its description ("absent: none", "default:
+// width_in"); empty: it is required.
+std::string when_absent(const ParameterDecl& d) {
+    for (const char* clause : {"absent: ", "default: "}) {
+        const auto at = d.description.find(clause);
+        if (at == std::string::npos) continue;
+        const auto start = at + std::string_view(clause).size();
+        return d.description.substr(start, d.description.find(';', start) - start);
+    }
+    return {};
+}
+
+// The declared parent of "a.b[].c" ("a.b[]", else "a.b", else "a"), or nullptr at the top.
+const ParameterDecl* parent_of(std::string path, const std::vector<ParameterDecl>& all) {
+    for (;;) {
+        const auto cut = path.find_last_of(".[");
+        if (cut == std::string::npos) return nullptr;
+        path.resize(cut);
+        for (const auto& d : all)
+            if (d.path == path || d.path == path + "[]") return &d;
+    }
+}
+
+// "required", "required_with" (the optional ancestor it is required within) and "when_absent" of
+// one parameter. An object whose every declared member may be left out may be left out too.
+json presence(const ParameterDecl& d, const std::vector<ParameterDecl>& all) {
+    auto optional = [&](const ParameterDecl& x) { return !x.default_value.is_null() || !when_absent(x).empty(); };
+    json out = {{"required", false}, {"required_with", nullptr}, {"when_absent", nullptr}};
+    if (!d.default_value.is_null()) return out;
+    if (const auto absent = when_absent(d); !absent.empty()) {
+        out["when_absent"] = absent;
+        return out;
+    }
+    if (d.type == ValueType::object) {
+        bool members = false, all_optional = true;
+        for (const auto& x : all) {
+            if (x.path.rfind(d.path + ".", 0) != 0 || x.path.find('.', d.path.size() + 1) != std::string::npos) continue;
+            members = true;
+            all_optional = all_optional && optional(x);
+        }
+        if (members && all_optional) {
+            out["when_absent"] = "every member's default";
+            return out;
+        }
+    }
+    for (const auto* p = parent_of(d.path, all); p; p = parent_of(p->path, all)) {
+        if (optional(*p)) {
+            out["required_with"] = p->path;
+            return out;
+        }
+    }
+    out["required"] = true;
+    return out;
+}
+
+// "default 4", "required", "required with bumps", "optional (absent: none)".
+std::string presence_text(const json& p) {
+    if (!p["default"].is_null()) return "default " + p["default"].dump();
+    if (!p["when_absent"].is_null()) return "optional (absent: " + p["when_absent"].get<std::string>() + ")";
+    if (!p["required_with"].is_null()) return "required with " + p["required_with"].get<std::string>();
+    return "required";
+}
+
 json describe(const Model& m) {
     json params = json::array(), outputs = json::array(), series = json::array(), importers = json::array(), commands = json::array();
     json outcomes = json::array();
     for (const auto& d : m.parameters()) {
-        params.push_back({{"path", d.path}, {"type", type_name(d.type)}, {"unit", d.unit}, {"default", d.default_value},
-                          {"range", range_text(d)}, {"usual_range", usual_text(d)}, {"usual_hint", d.usual_hint},
-                          {"description", d.description}});
+        json p = {{"path", d.path},
+                  {"type", type_name(d.type)},
+                  {"unit", d.unit},
+                  {"default", d.default_value},
+                  {"range", range_text(d)},
+                  {"usual_range", usual_text(d)},
+                  {"usual_hint", d.usual_hint},
+                  {"description", d.description}};
+        p.update(presence(d, m.parameters()));
+        params.push_back(p);
     }
     for (const auto& d : m.outputs()) {
         outputs.push_back({{"name", d.name}, {"unit", d.unit}, {"description", d.description}, {"indexed", d.indexed},
@@ -65,11 +136,10 @@ json describe(const Model& m) {
 
 void print_text(const json& d) {
     std::cout << d["name"].get<std::string>() << " " << d["version"].get<std::string>() << ": " << d["description"].get<std::string>()
-              << "\n\nparameters (path, type, unit, default, range: meaning)\n";
+              << "\n\nparameters (path, type, unit, default or required, range: meaning)\n";
     for (const auto& p : d["parameters"]) {
-        std::cout << "  " << p["path"].get<std::string>() << "  " << p["type"].get<std::string>() << "  ["
-                  << p["unit"].get<std::string>() << "]  default " << (p["default"].is_null() ? "required" : p["default"].dump())
-                  << (p["range"].get<std::string>().empty() ? "" : "  " + p["range"].get<std::string>())
+        std::cout << "  " << p["path"].get<std::string>() << "  " << p["type"].get<std::string>() << "  [" << p["unit"].get<std::string>()
+                  << "]  " << presence_text(p) << (p["range"].get<std::string>().empty() ? "" : "  " + p["range"].get<std::string>())
                   << (p["usual_range"].get<std::string>().empty() ? "" : "  usually " + p["usual_range"].get<std::string>()) << ": "
                   << p["description"].get<std::string>() << '\n';
     }

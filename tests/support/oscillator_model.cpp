@@ -64,10 +64,10 @@ public:
             {"dt_s", ValueType::number, "s", 1e-3, 0.0, std::nullopt, "time step"},
             {"modes", ValueType::integer, "1", 1, 1.0, 8.0, "how many harmonic frequencies to report"},
             {"fail_above_stiffness", ValueType::number, "N/m", nullptr, std::nullopt, std::nullopt,
-             "the run throws when stiffness exceeds this (failure-capture tests)"},
+             "the run throws when stiffness exceeds this (failure-capture tests); absent: never"},
             {"sleep_s", ValueType::number, "s", 0.0, 0.0, std::nullopt, "busy time before the run (timeout tests)"},
             {"label", ValueType::string, "", "a", std::nullopt, std::nullopt, "a free label", {"a", "b", "c"}},
-            {"options", ValueType::object, "", nullptr, std::nullopt, std::nullopt, "free-form options (ignored)"},
+            {"options", ValueType::object, "", nullptr, std::nullopt, std::nullopt, "free-form options (ignored); absent: none"},
         };
         return decls;
     }
