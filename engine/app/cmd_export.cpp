@@ -1,10 +1,11 @@
-// sweep export OUT.h5 [-o FILE] [--columns a,b,...] [--where EXPR] [--partial]
+// sweep export OUT.h5 [-o FILE] [--columns a,b,...] [--where EXPR] [--partial] [--format csv|json]
 #include <unistd.h>
 
 #include <filesystem>
 #include <iostream>
 
 #include "cli.hpp"
+#include "info_document.hpp"
 #include "sweep/error.hpp"
 #include "sweep/export.hpp"
 #include "sweep/journal.hpp"
@@ -21,6 +22,7 @@ namespace {
 
 struct Args {
     std::string path, out, columns, where;
+    std::string format = "csv";
     bool partial = false;
 };
 
@@ -72,6 +74,34 @@ std::uint64_t assemble_journal(const fs::path& folder, const fs::path& scratch, 
     return report.rows - report.missing.size();
 }
 
+// Text written nowhere: the rows --format json counts but does not list.
+struct Discard : std::streambuf {
+    int overflow(int c) override { return traits_type::not_eof(c); }
+    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
+// --format json: what the CSV would hold, without its rows: the columns (in the CSV's order) with
+// their unit, type, role and description, and how many rows it would have.
+void print_metadata(const fs::path& source, const Args& args, const ExportOptions& options, const Context& context, std::ostream& out) {
+    const ResultsSummary s = read_summary(source);
+    std::uint64_t rows = s.rows;
+    if (!options.columns.empty() || !options.where.empty() || options.skip_not_run) {
+        Discard nowhere;
+        std::ostream discard(&nowhere);
+        rows = export_csv(source, discard, options, &context.registry).written;  // checks the names and counts the rows kept
+    }
+    const auto model = context.registry.find(s.model);
+    const auto names = options.columns.empty() ? study_column_order(s, model.get()) : options.columns;
+    std::vector<ColumnInfo> columns;
+    for (const auto& name : names) {
+        for (const auto& c : s.columns)
+            if (c.name == name) columns.push_back(c);
+    }
+    json d = identity(args.path, s.study.value("name", std::string()), s.study_sha256, s.model, s.model_version, s.run_count, rows);
+    d["columns"] = columns_json(columns);
+    out << d.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
+}
+
 void export_study(const Args& args, const Context& context) {
     const fs::path journal = fs::is_directory(args.path) ? fs::path(args.path) : Journal::folder_for(args.path);
     const bool finished = fs::is_regular_file(args.path);
@@ -90,15 +120,22 @@ void export_study(const Args& args, const Context& context) {
         source = scratch->path;
     }
     ExportReport report;
+    auto write = [&](std::ostream& out) {
+        if (args.format == "json")
+            print_metadata(source, args, options, context, out);
+        else
+            report = export_csv(source, out, options, &context.registry);
+    };
     if (args.out.empty()) {
-        report = export_csv(source, std::cout, options, &context.registry);
+        write(std::cout);
     } else {
         const auto out = check_output_path(args.out, {{args.path, "the results file being exported"}});
         remove_stale_temporaries(out);
         ReplacingFile file(out);
-        report = export_csv(source, file.stream(), options, &context.registry);
+        write(file.stream());
         file.commit();
     }
+    if (args.format == "json") return;
     if (scratch) {
         std::cerr << "sweep: " << journal.string() << ": the study is unfinished: " << done << " of " << total
                   << (total == 1 ? " run" : " runs") << " done, " << report.written << " exported\n";
@@ -109,9 +146,13 @@ void export_study(const Args& args, const Context& context) {
 
 void setup_export(CLI::App& app, Context& context) {
     auto args = std::make_shared<Args>();
-    auto* cmd = app.add_subcommand("export", "write /runs as CSV (streamed: any number of runs in constant memory)");
+    auto* cmd =
+        app.add_subcommand("export", "write /runs as CSV (streamed: any number of runs in constant memory), or its columns as JSON");
     cmd->add_option("results", args->path, "results file (HDF5), or an unfinished study's output with --partial")->required();
-    cmd->add_option("-o,--csv", args->out, "CSV file to write (default: standard output)");
+    cmd->add_option("-o,--csv", args->out, "file to write (default: standard output)");
+    cmd->add_option("--format", args->format,
+                    "csv (the rows) or json (the columns' names, units, types, roles and descriptions and the row count)")
+        ->check(CLI::IsMember({"csv", "json"}));
     cmd->add_option("--columns", args->columns, "comma-separated column names, in the order wanted (default: all, in study order)");
     cmd->add_option("--where", args->where,
                     "keep the rows where EXPR holds, e.g. 'speed_mph >= 30 and status == ok' (==, !=, <, <=, >, >=, and, or, not, "

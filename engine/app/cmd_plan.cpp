@@ -64,8 +64,12 @@ void plan(const PlanArgs& args, Context& context) {
     const auto bytes = estimate_output_bytes(*model, run_plan, study.want_series);
 
     if (args.format == "json") {
-        std::cout << json{{"study", study.name},     {"model", std::string(model->name())}, {"run_count", run_plan.run_count()},
-                          {"axes", axes},            {"runs", runs},
+        std::cout << json{{"study", study.name},
+                          {"model", std::string(model->name())},
+                          {"model_version", std::string(model->version())},
+                          {"run_count", run_plan.run_count()},
+                          {"axes", axes},
+                          {"runs", runs},
                           {"estimated_output_bytes", bytes}}
                          .dump(2)
                   << '\n';

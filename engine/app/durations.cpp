@@ -8,6 +8,10 @@ namespace sweep::cli {
 std::string human_duration(double seconds) {
     if (!std::isfinite(seconds) || seconds < 0) return "?";
     char text[48];
+    if (seconds < 0.05) {  // "0.0 s" would say nothing of a run of a few milliseconds
+        std::snprintf(text, sizeof text, "%.2g ms", seconds * 1e3);
+        return text;
+    }
     if (seconds < 10) {
         std::snprintf(text, sizeof text, "%.1f s", seconds);
         return text;

@@ -7,8 +7,13 @@
 
 namespace sweep::cli {
 
-// "4 on 2 hosts (a, b), 2026-... .. 2026-...; total CPU 12.5 s (wall x threads); slowest part 3
-// (shard 3/4) 4.1 s on b": the hosts, the span, the CPU they took and the part that took longest.
-std::string parts_summary(const nlohmann::json& parts);
+// {"count", "hosts": [...], "started_utc", "finished_utc", "cpu_s", "slowest": {"part", "shard",
+// "wall_s", "host"}}: the hosts, the span (null when no part says), the CPU the parts took (wall x
+// threads) and the part that took longest (null without parts).
+nlohmann::json parts_totals(const nlohmann::json& parts);
+
+// "4 parts on 2 hosts (a, b), 2026-... .. 2026-...; total CPU 12 s (wall x threads); slowest part 3
+// (shard 3/4) 4.1 s on b", from parts_totals.
+std::string parts_text(const nlohmann::json& totals);
 
 }  // namespace sweep::cli

@@ -5,6 +5,7 @@
 #include <map>
 #include <ostream>
 
+#include "columns.hpp"
 #include "h5.hpp"
 #include "layout.hpp"
 #include "sweep/results.hpp"
@@ -93,6 +94,19 @@ void count_statuses(hid_t status, const std::string& what, ResultsSummary& s) {
     s.rows = s.ok + s.failed + s.not_run + s.flagged;
 }
 
+// A column's values as `info` and `export --format json` name them.
+std::string value_type(hid_t dataset) {
+    switch (columns::type_of(dataset)) {
+    case h5::Type::f64: return "number";
+    case h5::Type::str: return "string";
+    case h5::Type::b8: return "boolean";
+    case h5::Type::i64:
+    case h5::Type::u64:
+    case h5::Type::i8: return "integer";
+    }
+    return "number";
+}
+
 }  // namespace
 
 void check_not_damaged(const std::vector<fs::path>& files) {
@@ -127,7 +141,7 @@ ResultsSummary read_summary(const fs::path& path) {
     for (const auto& name : h5::member_names(o.runs.id(), path.string())) {
         h5::Handle d = open_dataset(o.runs.id(), name, path.string() + ": /runs/" + name);
         s.columns.push_back({name, h5::read_attr_string(d.id(), "units"), h5::read_attr_string(d.id(), "role"),
-                             h5::read_attr_string(d.id(), "description"), h5::is_string(d.id())});
+                             h5::read_attr_string(d.id(), "description"), h5::is_string(d.id()), value_type(d.id())});
         if (name == "status") count_statuses(d.id(), path.string() + ": /runs/status", s);
     }
     return s;

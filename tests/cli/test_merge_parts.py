@@ -85,8 +85,10 @@ class MergeParts(TempDirTest):
         out = run(["info", self.path("m.h5")], check=0).stdout
         self.assertNotIn("?", out.split("columns (")[0].replace("(sha256", ""))
         line = next(l for l in out.splitlines() if l.startswith("parts "))
-        self.assertEqual(line, f"parts      {SHARDS} on 1 host ({host}), {first} .. {last}; total CPU {cpu:.2f} s (wall x threads); "
-                               f"slowest part {slowest} (shard {slowest}/{SHARDS}) {wall:.2f} s on {host}")
+        def human(s):  # as sweep info prints a duration
+            return f"{s * 1e3:.2g} ms" if s < 0.05 else f"{s:.1f} s" if s < 10 else f"{round(s)} s"
+        self.assertEqual(line, f"parts      {SHARDS} parts on 1 host ({host}), {first} .. {last}; total CPU {human(cpu)} (wall x threads); "
+                               f"slowest part {slowest} (shard {slowest}/{SHARDS}) {human(wall)} on {host}")
         self.assertRegex(out, r"\nprovenance merged by \S+@\S+ at \d{4}-\d\d-\d\dT")
 
     def test_a_missing_or_repeated_run_is_refused_however_the_parts_are_named(self):

@@ -6,6 +6,9 @@
 namespace sweep::cli {
 
 TEST(HumanDuration, PicksTheUnitThatReads) {
+    EXPECT_EQ(human_duration(0.0123), "12 ms");
+    EXPECT_EQ(human_duration(0.00123), "1.2 ms");
+    EXPECT_EQ(human_duration(0), "0 ms");
     EXPECT_EQ(human_duration(0.07), "0.1 s");
     EXPECT_EQ(human_duration(9.94), "9.9 s");
     EXPECT_EQ(human_duration(45.4), "45 s");

@@ -95,6 +95,7 @@ struct ColumnInfo {
     std::string role;
     std::string description;
     bool is_string = false;
+    std::string type;  // "number", "integer", "boolean" or "string": what its HDF5 type holds
 };
 
 struct ResultsSummary {
