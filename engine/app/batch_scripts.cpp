@@ -10,6 +10,10 @@ std::string directives(const BatchJob& job) {
     std::string text = "#!/bin/bash\n#SBATCH --job-name=" + job.job_name + "\n";
     if (!job.partition.empty()) text += "#SBATCH --partition=" + job.partition + "\n";
     if (!job.time.empty()) text += "#SBATCH --time=" + job.time + "\n";
+    if (!job.account.empty()) text += "#SBATCH --account=" + job.account + "\n";
+    if (!job.qos.empty()) text += "#SBATCH --qos=" + job.qos + "\n";
+    if (!job.memory.empty()) text += "#SBATCH --mem=" + job.memory + "\n";
+    for (const auto& option : job.sbatch_options) text += "#SBATCH " + option + "\n";
     return text;
 }
 

@@ -21,6 +21,10 @@ struct BatchJob {
     std::string job_name;   // from slurm_job_name
     std::string partition;  // checked, or empty
     std::string time;       // checked, or empty
+    std::string account;    // checked, or empty
+    std::string qos;        // checked, or empty
+    std::string memory;     // checked, or empty (--mem)
+    std::vector<std::string> sbatch_options;  // checked (--sbatch-option): one #SBATCH line each, on both jobs
     unsigned cpus_per_task = 1;
     std::uint64_t tasks = 1;   // array tasks: at most the cluster's MaxArraySize
     std::uint64_t shards = 1;  // >= tasks: task T runs shards T, T + tasks, ... in turn

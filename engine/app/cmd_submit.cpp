@@ -1,4 +1,5 @@
-// sweep submit STUDY.json --slurm --tasks N [--partition P] [--time T] [--cpus-per-task C] [-o OUT.h5] [--dry-run]
+// sweep submit STUDY.json --slurm --tasks N [--partition P] [--time T] [--account A] [--qos Q] [--mem M]
+//              [--sbatch-option=--name=value ...] [--cpus-per-task C] [-o OUT.h5] [--dry-run]
 //
 // Writes OUT.h5.slurm/{array.sbatch,merge.sbatch,parts.list}: a job array whose task K runs shard
 // K/N of the study (many runs per task, never one tiny run each) with its SLURM_CPUS_PER_TASK
@@ -44,6 +45,8 @@ struct SubmitArgs {
     std::uint64_t tasks = 0;
     std::string partition;
     std::string time;
+    std::string account, qos, memory;
+    std::vector<std::string> sbatch_options;
     unsigned cpus_per_task = 1;
     bool dry_run = false;
     bool allow_ref_outside = false;
@@ -127,6 +130,10 @@ void submit(const SubmitArgs& args, Context& context) {
     check_partition(args.partition);
     check_time_limit(args.time);
     check_cpus_per_task(args.cpus_per_task);
+    check_account(args.account);
+    check_qos(args.qos);
+    check_memory(args.memory);
+    for (const auto& option : args.sbatch_options) check_sbatch_option(option);
     const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside, .overrides = args.overrides});
     const auto model = resolve_model(study, context.registry);
     const RunPlan plan = validate_study(study, *model);
@@ -141,6 +148,10 @@ void submit(const SubmitArgs& args, Context& context) {
     const BatchJob job{.job_name = slurm_job_name(study.name),
                        .partition = args.partition,
                        .time = args.time,
+                       .account = args.account,
+                       .qos = args.qos,
+                       .memory = args.memory,
+                       .sbatch_options = args.sbatch_options,
                        .cpus_per_task = args.cpus_per_task,
                        .tasks = tasks,
                        .shards = shards,
@@ -181,6 +192,13 @@ void setup_submit(CLI::App& app, Context& context) {
     cmd->add_option("--tasks", args->tasks, "shards (one array task each, several a task past the cluster's MaxArraySize)")->required();
     cmd->add_option("--partition", args->partition, "Slurm partition (letters, digits, . _ -; a comma-separated list)");
     cmd->add_option("--time", args->time, "time limit per task (Slurm format, e.g. 90, 02:00:00, 1-12)");
+    cmd->add_option("--account", args->account, "Slurm account to charge (letters, digits, . _ -)");
+    cmd->add_option("--qos", args->qos, "Slurm quality of service (letters, digits, . _ -)");
+    cmd->add_option("--mem", args->memory, "memory per node of each job (Slurm format: megabytes, or with K, M, G, T: 4000, 16G)");
+    cmd->add_option("--sbatch-option", args->sbatch_options,
+                    "one more #SBATCH line on both jobs, --name or --name=value (e.g. --constraint=haswell); repeatable")
+        ->type_size(1)
+        ->allow_extra_args(false);
     cmd->add_option("--cpus-per-task", args->cpus_per_task, "threads of each task (>= 1)")->default_val(1);
     cmd->add_option("-o,--output", args->output, "merged results file (default: the study's \"output\")");
     cmd->add_flag("--dry-run", args->dry_run, "write the scripts, submit nothing");

@@ -190,6 +190,50 @@ class DryRun(TempDirTest):
             with open(self.path("t.h5.slurm/array.sbatch")) as f:
                 self.assertIn(f"\n#SBATCH --time={time}\n", f.read())
 
+    def test_extra_sbatch_options_on_both_jobs(self):
+        study = self.write_study("grid.json", GRID)
+        r = submit(TESTBIN, [study, "--slurm", "--tasks", "2", "--dry-run", "-o", self.path("o.h5"), "--account", "proj-1.a_b",
+                             "--qos", "high", "--mem", "16G", "--sbatch-option=--constraint=haswell&ib",
+                             "--sbatch-option=--exclusive", "--sbatch-option", "--gres=gpu:a100:1",
+                             "--sbatch-option=--mail-user=me@example.org", "--sbatch-option=--nodelist=n[01-04],m1"], cwd=self.dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        extra = (b"#SBATCH --account=proj-1.a_b\n#SBATCH --qos=high\n#SBATCH --mem=16G\n#SBATCH --constraint=haswell&ib\n"
+                 b"#SBATCH --exclusive\n#SBATCH --gres=gpu:a100:1\n#SBATCH --mail-user=me@example.org\n#SBATCH --nodelist=n[01-04],m1\n")
+        for name, after in (("array.sbatch", b"#SBATCH --array=0-1\n"), ("merge.sbatch", b"#SBATCH --cpus-per-task=1\n")):
+            with open(self.path("o.h5.slurm/" + name), "rb") as f:
+                text = f.read()
+            self.assertTrue(text.startswith(b"#!/bin/bash\n#SBATCH --job-name=sweep-osc-grid\n" + extra + after), text)
+            self.assertEqual(subprocess.run(["bash", "-n"], input=text, capture_output=True).returncode, 0)
+        for memory in ("4000", "512M", "2g", "0", "1T", "100K"):
+            r = submit(TESTBIN, [study, "--slurm", "--tasks", "2", "--dry-run", "-o", self.path("m.h5"), "--mem", memory], cwd=self.dir)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(self.path("m.h5.slurm/array.sbatch")) as f:
+                self.assertIn(f"\n#SBATCH --mem={memory}\n", f.read())
+
+    def test_refused_sbatch_options(self):
+        study = self.write_study("grid.json", GRID)
+        form = ("sweep: --sbatch-option: expected one long sbatch option, --name or --name=value, the value of letters, digits and "
+                ". _ , : = @ + / & | ! [ ] - (e.g. --constraint=haswell, --gres=gpu:1, --exclusive)\n")
+        name = lambda option, what: f"sweep: {option}: expected a Slurm {what} name of letters, digits, '.', '_' and '-' (e.g. proj-123)\n"
+        memory = "sweep: --mem: expected a Slurm memory size: a whole number of megabytes, or with a unit K, M, G or T (e.g. 4000, 16G)\n"
+        cases = [([f"--sbatch-option={o}"], form) for o in (
+            "--constraint=a b", "--comment=x\n#SBATCH --output=PWNED", "--x=$(touch PWNED)", "--x=`touch PWNED`", "--x='a'", '--x="a"',
+            "--x=a;touch PWNED", "--x=a#b", "--x=a\\b", "-A", "constraint=x", "--Constraint=x", "--x=", "--x=a\rb", "--x=a\tb", "--")]
+        cases += [([f"--sbatch-option=--{o}=x"], f"sweep: --sbatch-option: --{o} cannot be passed through: {why}\n") for o, why in (
+            ("array", "sweep submit writes it (--tasks)"), ("output", "sweep submit writes it (the logs in the scripts folder)"),
+            ("chdir", "the jobs run in the scripts folder"), ("time", "use --time"), ("mem", "use --mem"),
+            ("dependency", "the merge depends on the array (afterok)"))]
+        cases += [(["--account", a], name("--account", "account")) for a in ("a b", "a;b", "a\n#SBATCH --x", "$(touch PWNED)", "a,b")]
+        cases += [(["--qos", q], name("--qos", "QOS")) for q in ("hi gh", "`touch PWNED`", "q\n")]
+        cases += [(["--mem", m], memory) for m in ("16 G", "16GB", "1.5G", "-1", "16G\n#SBATCH --x", "$(touch PWNED)", "G")]
+        before = tree(self.dir)
+        for args, message in cases:
+            with self.subTest(args=args):
+                r = submit(TESTBIN, [study, "--slurm", "--tasks", "2", "--dry-run", "-o", self.path("r.h5")] + args, cwd=self.dir)
+                self.assertEqual((r.returncode, r.stderr.decode()), (2, message))
+        self.assertEqual(tree(self.dir), before)  # nothing written
+        self.assertEqual(os.listdir(self.canary), [])
+
     def test_refused_values(self):
         study = self.write_study("grid.json", GRID)
         bad_output = self.write_study("bad-output.json", dict(GRID, output="results\\x.h5"))
