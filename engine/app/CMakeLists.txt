@@ -1,7 +1,7 @@
 # sweep_cli: the command line, shared by the `sweep` binary and the test binary (which adds test models).
 add_library(sweep_cli STATIC cli_main.cpp cmd_run.cpp cmd_plan.cpp cmd_models.cpp cmd_info.cpp cmd_export.cpp cmd_import.cpp cmd_merge.cpp parts_summary.cpp info_document.cpp cmd_submit.cpp cmd_compare.cpp batch_scripts.cpp shell_quote.cpp slurm_options.cpp subprocess.cpp
   cmd_plot.cpp progress.cpp cmd_analyze.cpp cmd_summarize.cpp
-  durations.cpp data_dir.cpp)
+  durations.cpp data_dir.cpp submission.cpp submission_status.cpp cmd_status.cpp)
 # sweep plot finds plot.py beside an installed binary (PREFIX/share/sweep/python), else in the
 # source tree it was built from
 include(GNUInstallDirs)

@@ -39,6 +39,7 @@ void setup_export(CLI::App& app, Context& context);
 void setup_import(CLI::App& app, Context& context);
 void setup_merge(CLI::App& app, Context& context);
 void setup_submit(CLI::App& app, Context& context);
+void setup_status(CLI::App& app, Context& context);
 void setup_compare(CLI::App& app, Context& context);
 void setup_plot(CLI::App& app, Context& context);
 void setup_analyze(CLI::App& app, Context& context);

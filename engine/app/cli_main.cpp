@@ -159,6 +159,7 @@ int sweep_main(int argc, char** argv, const Registry& registry) {
     setup_import(app, context);
     setup_merge(app, context);
     setup_submit(app, context);
+    setup_status(app, context);
     setup_compare(app, context);
     setup_plot(app, context);
     setup_analyze(app, context);

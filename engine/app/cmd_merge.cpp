@@ -2,11 +2,13 @@
 // a results file, a folder (its *.h5 files) or @LIST (a file naming one part a line): a merge of
 // 10^4 parts needs no command line of 10^4 words.
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "cli.hpp"
+#include "submission.hpp"
 #include "sweep/error.hpp"
 #include "sweep/identity.hpp"
 #include "sweep/output_lock.hpp"
@@ -82,6 +84,68 @@ std::vector<fs::path> expand_parts(const std::vector<std::string>& args) {
     return parts;
 }
 
+// "; resubmit array tasks 2,5 with: cd '...' && sbatch --array=2,5 array.sbatch" when the parts
+// are a sweep submit array's (their folder has its submit.json), else nothing.
+std::string resubmit_hint(const fs::path& folder, const std::vector<std::uint64_t>& shards) {
+    const auto submission = read_submission(folder.empty() ? fs::path(".") : folder);
+    if (!submission) return {};
+    const auto tasks = tasks_of(*submission, shards);
+    return std::string("; resubmit array ") + (tasks.size() == 1 ? "task " : "tasks ") + index_list(tasks) +
+           " with: " + resubmit_line(*submission, tasks) + " (sweep status lists every shard), then merge again";
+}
+
+// Parts named (by a list, say) that are not there: a task that has not finished or has failed.
+void require_present(const std::vector<fs::path>& parts) {
+    std::vector<fs::path> absent;
+    for (const auto& part : parts)
+        if (!fs::exists(part)) absent.push_back(part);
+    if (absent.empty()) return;
+    std::string names;
+    for (std::size_t i = 0; i < absent.size() && i < 8; ++i) names += (i ? ", " : "") + absent[i].filename().string();
+    if (absent.size() > 8) names += ", ...";
+    std::vector<std::uint64_t> shards;
+    const auto submission = read_submission(absent.front().parent_path().empty() ? fs::path(".") : absent.front().parent_path());
+    for (std::uint64_t k = 0; submission && k < submission->shards; ++k) {
+        for (const auto& part : absent)
+            if (fs::absolute(part) == submission->part(k)) shards.push_back(k);
+    }
+    throw FileInputError(absent.front().string(), "",
+                         "no such part (" + std::to_string(absent.size()) + " of the " + std::to_string(parts.size()) +
+                             " parts named are not there: " + names + ")" +
+                             (shards.size() == absent.size() ? resubmit_hint(absent.front().parent_path(), shards) : std::string()));
+}
+
+// Shard files of one cut of the study ("shard": "K/N" in each part's provenance) with some K in no
+// part: which shards to run again (and, for a sweep submit array, which tasks to resubmit).
+void require_every_shard(const std::vector<fs::path>& parts, const std::vector<json>& provenance, std::uint64_t run_count) {
+    std::uint64_t n = 0;
+    std::vector<bool> seen;
+    for (const auto& p : provenance) {
+        const std::string shard = p.value("shard", std::string());
+        std::uint64_t k = 0, count = 0;
+        const char* end = shard.data() + shard.size();
+        const auto [slash, e1] = std::from_chars(shard.data(), end, k);
+        if (e1 != std::errc() || slash == end || *slash != '/') return;
+        const auto [rest, e2] = std::from_chars(slash + 1, end, count);
+        if (e2 != std::errc() || rest != end || count == 0) return;
+        if (n == 0) n = count, seen.assign(count, false);
+        if (count != n || k >= n || seen[k]) return;  // several cuts, or a repeated shard: the assembly says which runs
+        seen[k] = true;
+    }
+    std::vector<std::uint64_t> missing;
+    std::uint64_t runs = 0;
+    for (std::uint64_t k = 0; k < n; ++k) {
+        if (!seen[k]) missing.push_back(k), runs += Selection{run_count, k, n}.rows();
+    }
+    if (missing.empty()) return;
+    std::string list = index_list(missing);
+    throw InputError("", "no part holds " + std::string(missing.size() == 1 ? "shard " : "shards ") + list + " of " + std::to_string(n) +
+                             " (" + std::to_string(runs) + " of " + std::to_string(run_count) + " runs): run " +
+                             (missing.size() == 1 ? "it with sweep run STUDY --shard " + std::to_string(missing.front())
+                                                  : std::string("them with sweep run STUDY --shard K")) +
+                             "/" + std::to_string(n) + resubmit_hint(parts.front().parent_path(), missing));
+}
+
 }  // namespace
 
 void setup_merge(CLI::App& app, Context& context) {
@@ -108,6 +172,7 @@ void setup_merge(CLI::App& app, Context& context) {
         if (fs::exists(out) && !args->force) {
             throw FileInputError(out.string(), "", "the output exists (pass --force to overwrite it)");
         }
+        require_present(parts);
         check_not_damaged(parts);
         require_one_identity(parts);
         Study study = study_from_results(parts.front());
@@ -121,6 +186,7 @@ void setup_merge(CLI::App& app, Context& context) {
         std::vector<json> part_provenance;  // the parts' --reuse counts, summed for sweep info
         for (const auto& part : parts) part_provenance.push_back(read_summary(part).provenance);
         sum_reuse_provenance(provenance, part_provenance);
+        require_every_shard(parts, part_provenance, plan.run_count());
         const auto report = assemble(parts, out, study, *model, plan, whole, provenance,
                                      {.allow_missing = false, .keep_part_provenance = true});
         if (!args->quiet) {

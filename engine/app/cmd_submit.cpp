@@ -1,7 +1,7 @@
 // sweep submit STUDY.json --slurm --tasks N [--partition P] [--time T] [--account A] [--qos Q] [--mem M]
 //              [--sbatch-option=--name=value ...] [--cpus-per-task C] [-o OUT.h5] [--dry-run]
 //
-// Writes OUT.h5.slurm/{array.sbatch,merge.sbatch,parts.list}: a job array whose task K runs shard
+// Writes OUT.h5.slurm/{array.sbatch,merge.sbatch,parts.list,submit.json}: a job array whose task K runs shard
 // K/N of the study (many runs per task, never one tiny run each) with its SLURM_CPUS_PER_TASK
 // threads and --resume (so a failed task can simply be resubmitted), and a merge job that depends
 // on the array (afterok) and reads its parts from parts.list. With N beyond the cluster's
@@ -28,6 +28,7 @@
 #include "override_options.hpp"
 #include "shell_quote.hpp"
 #include "slurm_options.hpp"
+#include "submission.hpp"
 #include "subprocess.hpp"
 #include "sweep/error.hpp"
 #include "sweep/study.hpp"
@@ -115,13 +116,16 @@ std::string job_id(const Captured& submitted, const std::string& what) {
     return id;
 }
 
-void submit_jobs(const fs::path& dir, const fs::path& out) {
+void submit_jobs(const fs::path& dir, const fs::path& out, Submission& submission) {
     const auto a = capture({"sbatch", "--parsable", "array.sbatch"}, dir);
     if (a.status != 0) throw InputError("sbatch", "the job array was rejected: " + trim(a.err.empty() ? a.out : a.err));
     const std::string array_id = job_id(a, "job array");
     const auto m = capture({"sbatch", "--parsable", "--dependency=afterok:" + array_id, "merge.sbatch"}, dir);
     if (m.status != 0) throw InputError("sbatch", "the merge job was rejected: " + trim(m.err.empty() ? m.out : m.err));
     const std::string merge_id = job_id(m, "merge job");
+    submission.array_job = array_id;
+    submission.merge_job = merge_id;
+    write_submission(submission);  // sweep status asks squeue about this array
     std::cout << "array job " << array_id << "\nmerge job " << merge_id << " -> " << out.string() << '\n';
 }
 
@@ -164,6 +168,8 @@ void submit(const SubmitArgs& args, Context& context) {
     write_script(dir / "array.sbatch", array_script(job));
     write_script(dir / "merge.sbatch", merge_script(job));
     write_script(dir / "parts.list", parts_list(job));
+    Submission submission{.scripts = dir, .run_count = plan.run_count(), .shards = shards, .tasks = tasks};
+    write_submission(submission);
 
     std::cout << "sweep: " << plan.run_count() << " runs in " << shards << " shards (about " << (plan.run_count() + shards - 1) / shards
               << " runs each)";
@@ -173,13 +179,14 @@ void submit(const SubmitArgs& args, Context& context) {
     std::cout << "; scripts in " << dir.string() << '\n';
     std::cout << "resubmit failed " << (shards > tasks ? "shards K (task K % " + std::to_string(tasks) + ")" : std::string("tasks"))
               << " from the scripts folder with: sbatch --array=T,... array.sbatch\n";
+    std::cout << "follow it with: sweep status " << shell_quote(out.string()) << '\n';
     if (args.dry_run) {
         std::cout << "dry run: submit from the scripts folder (the jobs' working directory: the logs go there) with\n  cd "
                   << shell_quote(dir.string())
                   << "\n  sbatch --parsable array.sbatch\n  sbatch --parsable --dependency=afterok:<array job id> merge.sbatch\n";
         return;
     }
-    submit_jobs(dir, out);
+    submit_jobs(dir, out, submission);
 }
 
 }  // namespace

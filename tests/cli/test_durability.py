@@ -58,8 +58,7 @@ class Shards(TempDirTest):
             run(["run", study, "-o", self.path(f"part{k}.h5"), "--shard", f"{k}/4", "-q"], check=1)
         three = [self.path(f"part{k}.h5") for k in range(3)]
         r = run(["merge", self.path("m.h5"), *three], check=2)
-        self.assertEqual(r.stderr, "sweep: 18 of 72 runs are in no part: run_id 3, 7, 11, 15, 19, 23, 27, 31, 35, 39, 43, 47, "
-                                   "51, 55, 59, 63, 67, 71\n")
+        self.assertEqual(r.stderr, "sweep: no part holds shard 3 of 4 (18 of 72 runs): run it with sweep run STUDY --shard 3/4\n")
         r = run(["merge", self.path("m.h5"), *three, self.path("part3.h5"), self.path("part0.h5")], check=2)
         self.assertTrue(r.stderr.startswith("sweep: 18 run_ids appear in more than one part: 0, 4, 8"), r.stderr)
         other = self.write_study("other.json", dict(GRID, base={"x0_m": 0.03, "modes": 2, "fail_above_stiffness": 650,

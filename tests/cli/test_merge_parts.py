@@ -94,7 +94,7 @@ class MergeParts(TempDirTest):
     def test_a_missing_or_repeated_run_is_refused_however_the_parts_are_named(self):
         os.remove(self.parts[5])
         r = run(["merge", self.path("m.h5"), self.path("parts")], check=2)
-        self.assertEqual(r.stderr, "sweep: 12 of 72 runs are in no part: run_id 5, 11, 17, 23, 29, 35, 41, 47, 53, 59, 65, 71\n")
+        self.assertEqual(r.stderr, "sweep: no part holds shard 5 of 6 (12 of 72 runs): run it with sweep run STUDY --shard 5/6\n")
         with open(self.path("parts.list"), "w") as f:
             f.write("\n".join(self.parts[:5] + [self.parts[1]]) + "\n")
         r = run(["merge", self.path("m.h5"), "@" + self.path("parts.list")], check=2)

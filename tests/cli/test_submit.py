@@ -86,7 +86,7 @@ class DryRun(TempDirTest):
         scripts = os.fsencode(out) + b".slurm"
         self.assertEqual(tree(self.dir) - before, {os.path.relpath(p, os.fsencode(self.dir)) for p in
                                                    (scripts, scripts + b"/array.sbatch", scripts + b"/merge.sbatch",
-                                                    scripts + b"/parts.list")})
+                                                    scripts + b"/parts.list", scripts + b"/submit.json")})
         with open(scripts + b"/array.sbatch", "rb") as f:
             array = f.read()
         with open(scripts + b"/merge.sbatch", "rb") as f:
@@ -151,6 +151,7 @@ class DryRun(TempDirTest):
         self.assertEqual(r.stdout, f"sweep: 72 runs in 10 shards (about 8 runs each) on 4 array tasks, the cluster's MaxArraySize: "
                                    f"task T runs shards T, T+4, ...; scripts in {out}.slurm\n"
                                    "resubmit failed shards K (task K % 4) from the scripts folder with: sbatch --array=T,... array.sbatch\n"
+                                   f"follow it with: sweep status '{out}'\n"
                                    f"array job 1234\nmerge job 1234 -> {out}\n")
         scripts = out + ".slurm"
         with open(scripts + "/array.sbatch") as f:
