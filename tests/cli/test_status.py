@@ -56,6 +56,10 @@ class Status(TempDirTest):
         self.assertFalse(os.path.exists(self.part(k)))
         info = run(["info", self.part(k)], check=0).stdout  # its journal, in the singular where there is one
         self.assertRegex(info, r"\nruns       \d+ of 12 done \(0 failed\) in (1 batch|([2-9]|\d\d+) batches), 1 session; continue with")
+        d = json.loads(run(["info", self.part(k), "--format", "json"], check=0).stdout)
+        self.assertEqual((d["complete"], d["file"], d["rows"], d["run_count"], d["sessions"], d["runs"]["failed"]),
+                         (False, self.part(k) + ".partial", 12, 72, 1, 0))
+        self.assertEqual(d["runs"]["done"], int(info.split("runs       ")[1].split()[0]))
 
     def test_a_partial_array_and_its_resubmit_line(self):
         for k in (0, 1, 4):
