@@ -150,6 +150,7 @@ void setup_commands(CLI::App& app, Context& context) {
     setup_import(app, context);
     setup_merge(app, context);
     setup_submit(app, context);
+    setup_status(app, context);
     setup_compare(app, context);
     setup_plot(app, context);
     setup_analyze(app, context);

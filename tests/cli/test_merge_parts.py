@@ -85,14 +85,16 @@ class MergeParts(TempDirTest):
         out = run(["info", self.path("m.h5")], check=0).stdout
         self.assertNotIn("?", out.split("columns (")[0].replace("(sha256", ""))
         line = next(l for l in out.splitlines() if l.startswith("parts "))
-        self.assertEqual(line, f"parts      {SHARDS} on 1 host ({host}), {first} .. {last}; total CPU {cpu:.2f} s (wall x threads); "
-                               f"slowest part {slowest} (shard {slowest}/{SHARDS}) {wall:.2f} s on {host}")
+        def human(s):  # as sweep info prints a duration
+            return f"{s * 1e3:.2g} ms" if s < 0.05 else f"{s:.1f} s" if s < 10 else f"{round(s)} s"
+        self.assertEqual(line, f"parts      {SHARDS} parts on 1 host ({host}), {first} .. {last}; total CPU {human(cpu)} (wall x threads); "
+                               f"slowest part {slowest} (shard {slowest}/{SHARDS}) {human(wall)} on {host}")
         self.assertRegex(out, r"\nprovenance merged by \S+@\S+ at \d{4}-\d\d-\d\dT")
 
     def test_a_missing_or_repeated_run_is_refused_however_the_parts_are_named(self):
         os.remove(self.parts[5])
         r = run(["merge", self.path("m.h5"), self.path("parts")], check=2)
-        self.assertEqual(r.stderr, "sweep: 12 of 72 runs are in no part: run_id 5, 11, 17, 23, 29, 35, 41, 47, 53, 59, 65, 71\n")
+        self.assertEqual(r.stderr, "sweep: no part holds shard 5 of 6 (12 of 72 runs): run it with sweep run STUDY --shard 5/6\n")
         with open(self.path("parts.list"), "w") as f:
             f.write("\n".join(self.parts[:5] + [self.parts[1]]) + "\n")
         r = run(["merge", self.path("m.h5"), "@" + self.path("parts.list")], check=2)
