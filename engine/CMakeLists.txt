@@ -1,7 +1,7 @@
 # sweep_model_api: the narrow interface every model sees (headers + the JSON input reader). Its
 # headers live apart from the engine's (model_api/include): a model links only this library, so
 # including an engine header from a model does not compile.
-add_library(sweep_model_api STATIC model_api/src/input.cpp)
+add_library(sweep_model_api STATIC model_api/src/input.cpp model_api/src/input_declarations.cpp)
 target_include_directories(sweep_model_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/model_api/include)
 target_link_libraries(sweep_model_api PUBLIC nlohmann_json::nlohmann_json PRIVATE sweep_warnings)
 target_compile_features(sweep_model_api PUBLIC cxx_std_20)

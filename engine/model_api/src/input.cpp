@@ -1,5 +1,7 @@
 #include "sweep/input.hpp"
 
+#include "sweep/input_declarations.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -125,7 +127,10 @@ std::string InputView::pointer_to(std::string_view key) const {
     return out.append(escape_pointer_token(key));
 }
 
-bool InputView::has(std::string_view key) const { return present(key) != nullptr; }
+bool InputView::has(std::string_view key) const {
+    if (decls_) decls_->child(node_, key);  // asking for an undeclared key is a slip in the model
+    return present(key) != nullptr;
+}
 
 void InputView::fail(std::string_view key, const std::string& message) const {
     throw InputError(pointer_to(key), message);
@@ -183,29 +188,48 @@ std::string choice_list(const std::vector<std::string>& choices) {
 }  // namespace
 
 double InputView::number(std::string_view key, const Range& range) const {
-    const auto& v = field(key, [&] { return expected("a number", range); });
-    return checked_number(v, [&] { return pointer_to(key); }, range);
+    const Read r = read(key, ValueType::number, range);
+    const nlohmann::json* v = present(key);
+    if (!v && r.fallback) return r.fallback->get<double>();
+    const auto& value = v ? *v : field(key, [&] { return expected("a number", *r.range); });
+    return checked_number(value, [&] { return pointer_to(key); }, *r.range);
 }
 
 long long InputView::integer(std::string_view key, const Range& range) const {
-    const auto& v = field(key, [&] { return expected("an integer", range); });
-    return checked_integer(v, [&] { return pointer_to(key); }, range);
+    const Read r = read(key, ValueType::integer, range);
+    const nlohmann::json* v = present(key);
+    if (!v && r.fallback) return r.fallback->get<long long>();
+    const auto& value = v ? *v : field(key, [&] { return expected("an integer", *r.range); });
+    return checked_integer(value, [&] { return pointer_to(key); }, *r.range);
 }
 
 bool InputView::boolean(std::string_view key) const {
-    const auto& v = field(key, [] { return "a boolean"; });
-    if (!v.is_boolean()) fail(key, "expected a boolean, got " + json_type_name(v));
-    return v.get<bool>();
+    const Read r = read(key, ValueType::boolean, {});
+    const nlohmann::json* v = present(key);
+    if (!v && r.fallback) return r.fallback->get<bool>();
+    const auto& value = v ? *v : field(key, [] { return "a boolean"; });
+    if (!value.is_boolean()) fail(key, "expected a boolean, got " + json_type_name(value));
+    return value.get<bool>();
 }
 
 std::string InputView::string(std::string_view key) const {
-    const auto& v = field(key, [] { return "a string"; });
-    if (!v.is_string()) fail(key, "expected a string, got " + json_type_name(v));
-    return v.get<std::string>();
+    const Read r = read(key, ValueType::string, {});
+    if (r.choices && !r.choices->empty()) return choice(key);
+    const nlohmann::json* v = present(key);
+    if (!v && r.fallback) return r.fallback->get<std::string>();
+    const auto& value = v ? *v : field(key, [] { return "a string"; });
+    if (!value.is_string()) fail(key, "expected a string, got " + json_type_name(value));
+    return value.get<std::string>();
 }
 
-std::string InputView::choice(std::string_view key, const std::vector<std::string>& choices) const {
-    const auto& v = field(key, [&] { return "one of " + choice_list(choices); });
+std::string InputView::choice(std::string_view key, const std::vector<std::string>& given) const {
+    const Read r = read(key, ValueType::string, {});
+    if (decls_ && !given.empty()) misuse(r.node, "its choices are declared: read it without them");
+    if (decls_ && r.choices->empty()) misuse(r.node, "declares no choices: read it with string()");
+    const auto& choices = decls_ ? *r.choices : given;
+    const nlohmann::json* present_value = present(key);
+    if (!present_value && r.fallback) return r.fallback->get<std::string>();
+    const auto& v = present_value ? *present_value : field(key, [&] { return "one of " + choice_list(choices); });
     if (!v.is_string()) fail(key, "expected one of " + choice_list(choices) + ", got " + json_type_name(v));
     const auto& s = v.get_ref<const std::string&>();
     if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
@@ -222,27 +246,39 @@ const nlohmann::json* InputView::present(std::string_view key) const {
 }
 
 double InputView::number_or(std::string_view key, double fallback, const Range& range) const {
+    const Read r = read(key, ValueType::number, range);
+    if (r.fallback) misuse(r.node, "its default is declared: read it with number()");
     const nlohmann::json* v = present(key);
-    return v ? checked_number(*v, [&] { return pointer_to(key); }, range) : fallback;
+    return v ? checked_number(*v, [&] { return pointer_to(key); }, *r.range) : fallback;
 }
 
 long long InputView::integer_or(std::string_view key, long long fallback, const Range& range) const {
+    const Read r = read(key, ValueType::integer, range);
+    if (r.fallback) misuse(r.node, "its default is declared: read it with integer()");
     const nlohmann::json* v = present(key);
-    return v ? checked_integer(*v, [&] { return pointer_to(key); }, range) : fallback;
+    return v ? checked_integer(*v, [&] { return pointer_to(key); }, *r.range) : fallback;
 }
 
 bool InputView::boolean_or(std::string_view key, bool fallback) const {
+    const Read r = read(key, ValueType::boolean, {});
+    if (r.fallback) misuse(r.node, "its default is declared: read it with boolean()");
     return has(key) ? boolean(key) : fallback;
 }
 
 std::string InputView::string_or(std::string_view key, std::string fallback) const {
+    const Read r = read(key, ValueType::string, {});
+    if (r.fallback) misuse(r.node, "its default is declared: read it with string()");
     return has(key) ? string(key) : fallback;
 }
 
 InputView InputView::object(std::string_view key) const {
+    std::uint32_t node = 0;
+    if (const nlohmann::json* fallback = container(key, ValueType::object, node); fallback && !present(key)) {
+        return child(*fallback, pointer_to(key), node);
+    }
     const auto& v = field(key, [] { return "an object"; });
     if (!v.is_object()) fail(key, "expected an object, got " + json_type_name(v));
-    return InputView(v, pointer_to(key));
+    return child(v, pointer_to(key), node);
 }
 
 std::optional<InputView> InputView::optional_object(std::string_view key) const {
@@ -251,16 +287,23 @@ std::optional<InputView> InputView::optional_object(std::string_view key) const 
 }
 
 std::vector<InputView> InputView::array(std::string_view key, std::size_t min_size) const {
-    const auto& v = field(key, [] { return "an array"; });
+    std::uint32_t node = 0;
+    const nlohmann::json* fallback = container(key, ValueType::array, node);
+    const auto& v = fallback && !present(key) ? *fallback : field(key, [] { return "an array"; });
     if (!v.is_array()) fail(key, "expected an array, got " + json_type_name(v));
     if (v.size() < min_size) {
         fail(key, "expected an array of at least " + std::to_string(min_size) + " elements, got " +
                       std::to_string(v.size()));
     }
+    std::optional<std::uint32_t> element;
+    if (decls_ && !decls_->open(node)) element = decls_->find_child(node, "[]");
+    if (element && !v.empty()) decls_->mark_read(*element);
     std::vector<InputView> out;
     out.reserve(v.size());
     const std::string base = pointer_to(key);
-    for (std::size_t i = 0; i < v.size(); ++i) out.emplace_back(v[i], base + "/" + std::to_string(i));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        out.emplace_back(v[i], base + "/" + std::to_string(i), element ? decls_ : nullptr, element.value_or(0));
+    }
     return out;
 }
 
@@ -271,7 +314,15 @@ std::vector<double> InputView::numbers(std::string_view key, const Range& range,
 }
 
 double InputView::as_number(const Range& range) const {
-    return checked_number(*value_, [&]() -> const std::string& { return pointer_; }, range);
+    const Range* r = &range;
+    if (decls_) {
+        const auto& n = decls_->node(node_);
+        if (!n.decl || n.decl->type != ValueType::number) misuse(node_, "is not declared a number");
+        if (range.min || range.max) misuse(node_, "its range is declared: read it without one");
+        decls_->mark_read(node_);
+        r = &n.range;
+    }
+    return checked_number(*value_, [&]() -> const std::string& { return pointer_; }, *r);
 }
 
 void InputView::only(const std::vector<std::string_view>& known) const {
