@@ -29,10 +29,10 @@ std::vector<ParameterDecl> support_decls(const std::string& base) {
 std::vector<ParameterDecl> payload_decls(const std::string& base) {
     using namespace sweep::declare;
     return {
-        object(base).doc("payload (DELTW, DEE, ZEE)"),
-        number(base + ".weight_lb", "lb").by_default(0.0).at_least(0).doc("DELTW: payload weight"),
-        number(base + ".x_in", "in").by_default(0.0).doc("DEE: payload CG forward of the hitch"),
-        number(base + ".z_in", "in").by_default(0.0).at_least(0).doc("ZEE: payload CG above ground"),
+        object(base).doc("payload (DELTW, DEE, ZEE); absent: none (all three 0)"),
+        number(base + ".weight_lb", "lb").at_least(0).doc("DELTW: payload weight"),
+        number(base + ".x_in", "in").doc("DEE: payload CG forward of the hitch"),
+        number(base + ".z_in", "in").at_least(0).doc("ZEE: payload CG above ground"),
     };
 }
 
@@ -71,10 +71,10 @@ std::vector<ParameterDecl> build_parameters() {
         array("vehicle.trailer.bottom_profile").doc("XCLC2/YCLC2: trailer bottom profile front to rear, behind the hitch"),
         number("vehicle.trailer.bottom_profile[].x_in", "in").at_most(0).doc("point forward of the hitch (<= 0)"),
         number("vehicle.trailer.bottom_profile[].z_in", "in").doc("point height above ground"),
-        object("terrain").doc("terrain-vehicle data (the control file)"),
+        object("terrain").by_default(json::object()).doc("terrain-vehicle data (the control file)"),
         string("terrain.description").by_default("").doc("free text"),
-        object("terrain.rolling_resistance").doc("RTOW per assembly: front, rear, trailer"),
-        object("terrain.friction").doc("FMU per assembly (unused by OBS78B)"),
+        object("terrain.rolling_resistance").by_default(json::object()).doc("RTOW per assembly: front, rear, trailer"),
+        object("terrain.friction").by_default(json::object()).doc("FMU per assembly (unused by OBS78B)"),
         number("terrain.rolling_resistance.front", "1").by_default(0.0).between(0, 1).doc("RTOW(1): rolling-resistance coefficient, front support"),
         number("terrain.rolling_resistance.rear", "1").by_default(0.0).between(0, 1).doc("RTOW(2): rolling-resistance coefficient, rear support"),
         number("terrain.rolling_resistance.trailer", "1").by_default(0.0).between(0, 1).doc("RTOW(3): rolling-resistance coefficient, trailer"),
@@ -87,7 +87,7 @@ std::vector<ParameterDecl> build_parameters() {
                               "a value below 6.3 looks like radians").doc("OBAA: angle between approach ground and face; < 180 mound, 180 flat, > 180 ditch"),
         number("obstacle.width_in", "in").at_least(0).doc("OBW: top width of a mound, bottom width of a ditch"),
         number("grade_percent", "%").by_default(0.0).between(-1000, 1000).doc("GRADE: predominant slope"),
-        object("options").doc("switches for the uncertain readings (README.md)"),
+        object("options").by_default(json::object()).doc("switches for the uncertain readings (README.md)"),
         string("options.tolerance").by_default("legacy").one_of({"legacy", "tight"}).doc("solver tolerances: legacy (OBS78B's) or tight (converged reference)"),
         number("options.raf", "1").by_default(0.5).between(0, 2).doc("RAF (U1): weight of negative FSUM in FOO"),
         number("options.clrmin_start_in", "in").by_default(100.0).above(0).doc("CLRMIN start value (U2): caps the reported clearance"),

@@ -197,7 +197,9 @@ nlohmann::json read_obs78b_vehicle(const std::string& text, const std::string& f
     v["units"] = {{"length", "in"}, {"force", "lb"}, {"angle", "deg"}};
     const auto head = r.integers(4, "NUNITS, NSUSP, NVEH, NFL");
     const int nunits = head[0], nsusp = head[1], nveh = head[2], nfl = head[3];
-    if (nunits < 1 || nunits > 2) r.fail("NUNITS = " + std::to_string(nunits) + " (expected 1 or 2)");
+    if (auto why = declare::out_of_range(declare::declaration(declared_parameters(), "vehicle.unit_count"), nunits, "NUNITS",
+                                         "vehicle.unit_count"))
+        r.fail(*why);
     if (nsusp != nunits + 1)
         r.fail("NSUSP = " + std::to_string(nsusp) + " (expected " + std::to_string(nunits + 1) + " for NUNITS = " +
                std::to_string(nunits) + ")");

@@ -3,19 +3,14 @@
 #include <cmath>
 #include <string>
 
+#include "models/obstacle/declarations.hpp"
 #include "models/obstacle/input.hpp"
+#include "sweep/input_declarations.hpp"
 
+// Every range, default and choice list is the declaration's (declarations.cpp): this file states
+// only the rules between fields.
 namespace sweep::models::obstacle {
 namespace {
-
-Range at_least(double lo) { Range r; r.min = lo; return r; }
-Range positive() { Range r; r.min = 0.0; r.min_exclusive = true; return r; }
-Range between(double lo, double hi) { Range r; r.min = lo; r.max = hi; return r; }
-Range open_range(double lo, double hi) {
-    Range r = between(lo, hi);
-    r.min_exclusive = r.max_exclusive = true;
-    return r;
-}
 
 std::string num(double v) {
     std::string s = std::to_string(v);
@@ -26,8 +21,7 @@ std::string num(double v) {
 
 // "powered"/"braked": a boolean for every wheel of the support, or [front wheel, rear wheel].
 std::array<bool, 2> wheel_flags(const InputView& in, std::string_view key, bool bogie) {
-    if (!in.has(key)) return {false, false};
-    const auto& v = in.json().at(std::string(key));
+    const auto& v = *in.value(key);  // declared false by default
     if (v.is_boolean()) return {v.get<bool>(), bogie && v.get<bool>()};
     if (v.is_array() && v.size() == (bogie ? 2u : 1u) && std::all_of(v.begin(), v.end(), [](const auto& e) { return e.is_boolean(); }))
         return {v[0].get<bool>(), bogie && v[v.size() - 1].get<bool>()};
@@ -36,23 +30,23 @@ std::array<bool, 2> wheel_flags(const InputView& in, std::string_view key, bool 
 }
 
 Payload parse_payload(const InputView& in) {
-    in.only({"weight_lb", "x_in", "z_in"});
-    return {in.number("weight_lb", at_least(0.0)), in.number("x_in"), in.number("z_in", at_least(0.0))};
+    in.only();
+    return {in.number("weight_lb"), in.number("x_in"), in.number("z_in")};
 }
 
 SupportInput parse_support(const InputView& in) {
-    in.only({"name", "x_in", "radius_in", "load_lb", "powered", "braked", "bogie"});
+    in.only();
     SupportInput s;
-    s.name = in.string_or("name", "");
+    s.name = in.string("name");
     s.x_in = in.number("x_in");
-    s.radius_in = in.number("radius_in", positive());
-    s.load_lb = in.number("load_lb", at_least(0.0));
+    s.radius_in = in.number("radius_in");
+    s.load_lb = in.number("load_lb");
     if (auto b = in.optional_object("bogie")) {
-        b->only({"width_in", "limit_up_deg", "limit_down_deg"});
+        b->only();
         BogieInput bogie;
-        bogie.width_in = b->number("width_in", positive());
-        bogie.limit_up_deg = b->number("limit_up_deg", between(-90.0, 90.0));
-        bogie.limit_down_deg = b->number("limit_down_deg", between(-90.0, 90.0));
+        bogie.width_in = b->number("width_in");
+        bogie.limit_up_deg = b->number("limit_up_deg");
+        bogie.limit_down_deg = b->number("limit_down_deg");
         if (!(bogie.limit_down_deg < bogie.limit_up_deg))
             b->fail("limit_down_deg", "bogie limits reversed: limit_down_deg " + num(bogie.limit_down_deg) +
                                            " must be below limit_up_deg " + num(bogie.limit_up_deg));
@@ -63,16 +57,14 @@ SupportInput parse_support(const InputView& in) {
     return s;
 }
 
-std::vector<ProfilePoint> parse_profile(const InputView& parent, std::string_view key, bool behind_hitch) {
+std::vector<ProfilePoint> parse_profile(const InputView& parent, std::string_view key) {
     const auto items = parent.array(key);
     if (items.empty()) parent.fail(key, "empty bottom profile (expected at least 1 point {x_in, z_in}, front to rear)");
     std::vector<ProfilePoint> out;
     for (std::size_t i = 0; i < items.size(); ++i) {
-        items[i].only({"x_in", "z_in"});
+        items[i].only();
+        // x_in >= 0 (prime mover: at or ahead of the hitch) or <= 0 (trailer), as declared
         ProfilePoint p{items[i].number("x_in"), items[i].number("z_in")};
-        if (behind_hitch ? p.x_in > 0.0 : p.x_in < 0.0)
-            items[i].fail("x_in", std::string("bottom-profile point ") + (behind_hitch ? "ahead of" : "behind") +
-                                      " the hitch (expected x_in " + (behind_hitch ? "<= 0" : ">= 0") + ")");
         if (i > 0 && !(p.x_in < out.back().x_in))  // E20: CLEAR needs strictly decreasing x
             items[i].fail("x_in", "bottom profile not ordered front to rear (expected x_in < " + num(out.back().x_in) + ")");
         out.push_back(p);
@@ -90,59 +82,47 @@ void inside_body(const InputView& support, const std::vector<ProfilePoint>& prof
 
 Terrain parse_terrain(const InputView& root) {
     Terrain t;
-    auto in = root.optional_object("terrain");
-    if (!in) return t;
-    in->only({"rolling_resistance", "friction", "description"});
+    const InputView in = root.object("terrain");  // declared {} by default, as are its two objects
+    in.only();
     const char* keys[3] = {"front", "rear", "trailer"};
-    if (auto rr = in->optional_object("rolling_resistance")) {
-        rr->only({"front", "rear", "trailer"});
-        for (int i = 0; i < 3; ++i) t.rolling_resistance[i] = rr->number_or(keys[i], 0.0, between(0.0, 1.0));
-    }
-    if (auto fmu = in->optional_object("friction")) {
-        fmu->only({"front", "rear", "trailer"});
-        for (int i = 0; i < 3; ++i) t.friction[i] = fmu->number_or(keys[i], 0.0, at_least(0.0));
-    }
+    const InputView rr = in.object("rolling_resistance");
+    rr.only();
+    for (int i = 0; i < 3; ++i) t.rolling_resistance[i] = rr.number(keys[i]);
+    const InputView fmu = in.object("friction");
+    fmu.only();
+    for (int i = 0; i < 3; ++i) t.friction[i] = fmu.number(keys[i]);
     return t;
 }
 
 Options parse_options(const InputView& root) {
     Options o;
-    auto in = root.optional_object("options");
-    if (!in) return o;
-    in->only({"tolerance", "raf", "clrmin_start_in", "moveb_dmax", "ditch_bottom_check", "angle_snap",
-              "spridler_profile", "sampling", "refined_step_in"});
-    if (in->has("tolerance"))
-        o.tolerance = in->choice("tolerance", {"legacy", "tight"}) == "tight" ? ToleranceMode::tight : ToleranceMode::legacy;
-    o.raf = in->number_or("raf", o.raf, between(0.0, 2.0));
-    o.clrmin_start_in = in->number_or("clrmin_start_in", o.clrmin_start_in, positive());
-    o.moveb_dmax = in->number_or("moveb_dmax", o.moveb_dmax, positive());
-    o.ditch_bottom_check = in->boolean_or("ditch_bottom_check", o.ditch_bottom_check);
-    o.angle_snap = in->boolean_or("angle_snap", o.angle_snap);
-    if (in->has("spridler_profile"))
-        o.spridler_on_support_profile = in->choice("spridler_profile", {"support", "own"}) == "support";
+    const InputView in = root.object("options");  // declared {} by default
+    in.only();
+    o.tolerance = in.choice("tolerance") == "tight" ? ToleranceMode::tight : ToleranceMode::legacy;
+    o.raf = in.number("raf");
+    o.clrmin_start_in = in.number("clrmin_start_in");
+    o.moveb_dmax = in.number("moveb_dmax");
+    o.ditch_bottom_check = in.boolean("ditch_bottom_check");
+    o.angle_snap = in.boolean("angle_snap");
+    o.spridler_on_support_profile = in.choice("spridler_profile") == "support";
     if (o.tolerance == ToleranceMode::tight) o.wheel2_halvings = 50;
-    const double refined_step = in->number_or("refined_step_in", 0.03125, positive());
-    if (in->has("sampling") && in->choice("sampling", {"legacy", "refined"}) == "refined") o.refined_step_in = refined_step;
+    const double refined_step = in.number("refined_step_in");
+    if (in.choice("sampling") == "refined") o.refined_step_in = refined_step;
     return o;
 }
 
-}  // namespace
-
 VehicleInput parse_vehicle(const InputView& in) {
-    in.only({"title", "label", "source", "notes", "units", "type", "track", "unit_count", "hitch_height_in",
-             "cg_height_in", "payload", "supports", "bottom_profile", "spridlers", "trailer"});
+    in.only();
     VehicleInput v;
-    v.title = in.string_or("title", "");
+    v.title = in.string("title");
     if (auto u = in.optional_object("units")) {
-        u->only({"length", "force", "angle"});
-        if (u->has("length")) u->choice("length", {"in"});
-        if (u->has("force")) u->choice("force", {"lb"});
-        if (u->has("angle")) u->choice("angle", {"deg"});
+        u->only();
+        for (const char* unit : {"length", "force", "angle"}) u->choice(unit);  // one choice each: in, lb, deg
     }
-    v.tracked = in.choice("type", {"wheeled", "tracked"}) == "tracked";
-    const long long units = in.integer_or("unit_count", 1, between(1.0, 2.0));
-    v.hitch_height_in = in.number("hitch_height_in", at_least(0.0));
-    v.cg_height_in = in.number("cg_height_in", at_least(0.0));
+    v.tracked = in.choice("type") == "tracked";
+    const long long units = in.integer("unit_count");
+    v.hitch_height_in = in.number("hitch_height_in");
+    v.cg_height_in = in.number("cg_height_in");
     v.payload = in.has("payload") ? parse_payload(in.object("payload")) : Payload{};
     const auto supports = in.array("supports");
     if (supports.size() != 2)
@@ -153,24 +133,24 @@ VehicleInput parse_vehicle(const InputView& in) {
         supports[1].fail("x_in", "rear support not behind the front support (expected x_in < " + num(v.supports[0].x_in) + ")");
     if (v.supports[0].load_lb + v.supports[1].load_lb <= 0.0)
         supports[0].fail("load_lb", "the prime mover has no weight (expected load_lb of the supports to sum > 0)");
-    v.bottom_profile = parse_profile(in, "bottom_profile", false);
+    v.bottom_profile = parse_profile(in, "bottom_profile");
     for (const auto& s : supports) inside_body(s, v.bottom_profile);
 
     if (v.tracked) {
-        v.girderized = in.choice("track", {"girderized", "flexible"}) == "girderized";
+        v.girderized = in.choice("track") == "girderized";
         const auto sp = in.array("spridlers");
         if (sp.size() != 2)
             in.fail("spridlers", "expected exactly 2 spridlers (front sprocket/idler, rear) for a tracked vehicle, got " +
                                      std::to_string(sp.size()));
         for (int k = 0; k < 2; ++k) {
-            sp[k].only({"name", "x_in", "z_in", "radius_in", "powered", "braked"});
+            sp[k].only();
             auto& s = v.spridlers[k];
-            s.name = sp[k].string_or("name", "");
+            s.name = sp[k].string("name");
             s.x_in = sp[k].number("x_in");
-            s.z_in = sp[k].number("z_in", at_least(0.0));
-            s.radius_in = sp[k].number("radius_in", positive());
-            s.powered = sp[k].boolean_or("powered", false);
-            s.braked = sp[k].boolean_or("braked", false);
+            s.z_in = sp[k].number("z_in");
+            s.radius_in = sp[k].number("radius_in");
+            s.powered = sp[k].boolean("powered");
+            s.braked = sp[k].boolean("braked");
             inside_body(sp[k], v.bottom_profile);
         }
         if (!(v.spridlers[0].x_in > v.spridlers[1].x_in))
@@ -186,15 +166,15 @@ VehicleInput parse_vehicle(const InputView& in) {
     } else {
         if (v.tracked) in.fail("unit_count", "tracked vehicles with a trailer are not simulated (expected unit_count = 1)");
         const InputView t = in.object("trailer");
-        t.only({"tongue_weight_lb", "cg_height_in", "payload", "support", "bottom_profile"});
+        t.only();
         TrailerInput trailer;
-        trailer.tongue_weight_lb = t.number("tongue_weight_lb", at_least(0.0));
-        trailer.cg_height_in = t.number("cg_height_in", at_least(0.0));
+        trailer.tongue_weight_lb = t.number("tongue_weight_lb");
+        trailer.cg_height_in = t.number("cg_height_in");
         trailer.payload = t.has("payload") ? parse_payload(t.object("payload")) : Payload{};
         const InputView s = t.object("support");
         trailer.support = parse_support(s);
         if (!(trailer.support.x_in < 0.0)) s.fail("x_in", "trailer support not behind the hitch (expected x_in < 0)");
-        trailer.bottom_profile = parse_profile(t, "bottom_profile", true);
+        trailer.bottom_profile = parse_profile(t, "bottom_profile");
         const double tail = trailer.bottom_profile.back().x_in;
         if (trailer.support.x_in < tail)
             s.fail("x_in", "support lies outside the body (expected x_in in [" + num(tail) + ", 0], the trailer bottom profile)");
@@ -205,20 +185,23 @@ VehicleInput parse_vehicle(const InputView& in) {
     return v;
 }
 
-RunInput parse_input(const nlohmann::json& json) {
-    const InputView root(json, "");
-    root.only({"vehicle", "terrain", "obstacle", "grade_percent", "options"});
+}  // namespace
+
+RunInput parse_input(const InputView& root) {
+    root.only();
     RunInput r;
     r.vehicle = parse_vehicle(root.object("vehicle"));
     r.terrain = parse_terrain(root);
     const InputView ob = root.object("obstacle");
-    ob.only({"height_in", "approach_angle_deg", "width_in"});
-    r.obstacle.height_in = ob.number("height_in", at_least(0.0));
-    r.obstacle.approach_angle_deg = ob.number("approach_angle_deg", open_range(0.0, 360.0));
-    r.obstacle.width_in = ob.number("width_in", at_least(0.0));
-    r.grade_percent = root.number_or("grade_percent", 0.0, between(-1000.0, 1000.0));
+    ob.only();
+    r.obstacle.height_in = ob.number("height_in");
+    r.obstacle.approach_angle_deg = ob.number("approach_angle_deg");
+    r.obstacle.width_in = ob.number("width_in");
+    r.grade_percent = root.number("grade_percent");
     r.options = parse_options(root);
     return r;
 }
+
+RunInput parse_input(const nlohmann::json& json) { return parse_input(declarations_of<declared_parameters>().view(json)); }
 
 }  // namespace sweep::models::obstacle

@@ -1,7 +1,9 @@
 // check(): bad vehicle data and bad obstacles are rejected with a message naming the field.
 #include <gtest/gtest.h>
 
+#include "models/obstacle/declarations.hpp"
 #include "models/obstacle/plugin.hpp"
+#include "sweep/input_declarations.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -74,4 +76,29 @@ TEST(ObstacleInput, MoreMistakesNamedByField) {
               "/vehicle/trailer: missing required field (expected an object)");
     EXPECT_EQ(error_of("m151", [](auto& in) { in["vehicle"]["supports"][0]["powered"] = {true, true}; }),
               "/vehicle/supports/0/powered: expected a boolean or an array of 1 boolean, got an array");
+}
+
+// The model reads its input through its declarations: every field it reads is declared (a read of
+// an undeclared one throws std::logic_error), and every declared field is read by some input here
+// except the ones listed, which the model accepts and ignores.
+TEST(ObstacleInput, ReadsEveryDeclaredFieldThroughItsDeclaration) {
+    const sweep::InputDeclarations decls(sweep::models::obstacle::declared_parameters(), true);
+    nlohmann::json wheeled = obstacle_test::run_input(obstacle_test::vehicle_json("m151"), 3.15, 142.0, 5.88);
+    nlohmann::json& v = wheeled["vehicle"];
+    v["unit_count"] = 2;
+    v["units"] = nlohmann::json::object();
+    v["payload"] = {{"weight_lb", 100.0}, {"x_in", 50.0}, {"z_in", 30.0}};
+    v["trailer"] = {{"tongue_weight_lb", 100.0},
+                    {"cg_height_in", 20.0},
+                    {"payload", {{"weight_lb", 10.0}, {"x_in", -20.0}, {"z_in", 10.0}}},
+                    {"support",
+                     {{"name", "trailer bogie"},
+                      {"x_in", -60.0},
+                      {"radius_in", 14.0},
+                      {"load_lb", 500.0},
+                      {"bogie", {{"width_in", 20.0}, {"limit_up_deg", 10.0}, {"limit_down_deg", -10.0}}}}},
+                    {"bottom_profile", {{{"x_in", -10.0}, {"z_in", 12.0}}, {{"x_in", -100.0}, {"z_in", 12.0}}}}};
+    sweep::models::obstacle::parse_input(decls.view(wheeled));
+    sweep::models::obstacle::parse_input(decls.view(obstacle_test::run_input(obstacle_test::vehicle_json("m60a1"), 3.15, 142.0, 5.88)));
+    EXPECT_EQ(decls.unread(), (std::vector<std::string>{"vehicle.label", "vehicle.source", "vehicle.notes", "terrain.description"}));
 }

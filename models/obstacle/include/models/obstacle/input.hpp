@@ -26,6 +26,8 @@ struct RunInput {
 };
 
 RunInput parse_input(const nlohmann::json& input);
-VehicleInput parse_vehicle(const InputView& vehicle);
+// The same, read through `root`: a view of the model's declarations (sweep/input_declarations.hpp),
+// e.g. one that records what is read.
+RunInput parse_input(const InputView& root);
 
 }  // namespace sweep::models::obstacle
