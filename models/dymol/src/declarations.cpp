@@ -134,7 +134,7 @@ void run_parameters(std::vector<ParameterDecl>& p) {
     p.push_back(number("time_limit_s", "s").by_default(10.0).above(0).doc("time limit of the run (TLIM, card 7); > 0"));
     p.push_back(integer("output_every_steps").by_default(2).at_least(1)
                     .doc("output (and Maysmeter sample) every N steps (IFREQ, set to 2 by DRIVER)"));
-    p.push_back(object("solver").doc("Newmark iteration controls"));
+    p.push_back(object("solver").by_default(json::object()).doc("Newmark iteration controls"));
     p.push_back(number("solver.tolerance", "in/s^2").by_default(0.01).above(0)
                     .doc("closure tolerance on every acceleration, absolute (CLOTOL, card 7); > 0"));
     p.push_back(integer("solver.max_passes").by_default(31).between(1, 10000)

@@ -136,7 +136,7 @@ json read_crossing(CardReader& r, double dspace, std::size_t card1_line, long lo
                 {"exit_flangeway_depth_in", v3[9]}};
     // Main program: X = sum of all lengths; NREC = X/XDIST + 1 with XDIST = 750*DSPACE.
     const double x = v1[0] + v1[1] + v1[2] + v1[3] + t1 + t2 + v1[4] + v1[5] + v1[6] + v1[7] + ee;
-    if (!(dspace > 0.0)) r.fail_at(card1_line, "card 1: DSPACE must be > 0 for a grade crossing, got " + number_text(dspace));
+    check_range(r, card1_line, "DSPACE", dspace, "profile.spacing_in");  // before it divides
     // A crossing of a million 750-point records (>= 11 000 miles at 1 in spacing) is a misread
     // card, and a larger count would not even convert to an integer (found by fuzzing).
     const double records = x / (dspace * static_cast<double>(units::points_per_record));

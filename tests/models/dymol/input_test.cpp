@@ -1,8 +1,11 @@
 // Bad DYMOL input is rejected with a message naming the field (asserted verbatim).
 #include <gtest/gtest.h>
 
+#include "models/dymol/declarations.hpp"
+#include "models/dymol/input.hpp"
 #include "models/dymol/plugin.hpp"
 #include "sweep/error.hpp"
+#include "sweep/input_declarations.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -100,3 +103,16 @@ TEST(DymolInput, DeclaredPathsCoverTheInput) {
 }
 
 }  // namespace
+
+// The model reads its input through its declarations: every field it reads is declared (a read of
+// an undeclared one throws std::logic_error), and the truck with a crossing, bumps and a measured
+// profile reads every declared field.
+TEST(DymolInput, ReadsEveryDeclaredFieldThroughItsDeclaration) {
+    const sweep::InputDeclarations decls(sweep::models::dymol::declared_parameters(), true);
+    auto input = dymol_test::truck_input();
+    input["crossing"] = {{"approach_length_in", 200.0}, {"departure_length_in", 300.0}, {"middle_length_in", 56.0}};
+    input["bumps"] = {{"start_in", 100.0}, {"height_in", 1.0}, {"width_in", 24.0}};
+    input["profile"]["measured"] = {{"file", "road.csv"}, {"base_dir", "profiles"}};
+    sweep::models::dymol::parse_params(decls.view(input));
+    EXPECT_EQ(decls.unread(), std::vector<std::string>{});
+}
