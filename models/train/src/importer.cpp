@@ -126,8 +126,9 @@ Deck parse_deck(std::istream& in, const std::string& file) {
     const char* int_names[] = {"NC", "IM", "IC", "IJK", "IT", "IPLOT"};
     for (std::size_t k = 0; k < 6; ++k) *ints[k] = read_i5(card1, k, reader, int_names[k]);
     if (deck.nc < 2) reader.fail("NC = " + std::to_string(deck.nc) + ": expected at least 2 cars");
-    if (deck.im < 2 || deck.im > deck.nc) {
-        reader.fail("IM = " + std::to_string(deck.im) + ": expected the first impacted car in [2, " +
+    const double lowest_im = *declare::declaration(declared_parameters(), "impacted_car").minimum;  // 2: car 1 moves
+    if (deck.im < lowest_im || deck.im > deck.nc) {
+        reader.fail("IM = " + std::to_string(deck.im) + ": expected the first impacted car in [" + format_number(lowest_im) + ", " +
                     std::to_string(deck.nc) + "]");
     }
     if (deck.ijk < 1 || deck.ijk > 4) reader.fail("IJK = " + std::to_string(deck.ijk) + ": expected 1, 2, 3 or 4");

@@ -1,12 +1,17 @@
 #include "models/train/input.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "models/train/car_fields.hpp"
+#include "models/train/declarations.hpp"
 #include "sweep/error.hpp"
-#include "sweep/input.hpp"
+#include "sweep/input_declarations.hpp"
+#include "sweep/parameter_builder.hpp"
 
+// Every range, default and choice list is the declaration's (declarations.cpp, the car fields from
+// car_fields.cpp): this file states only the rules between fields.
 namespace sweep::models::train {
 namespace {
 
@@ -31,32 +36,23 @@ std::string car_label(int index, const std::string& type) {
     return s;
 }
 
-Range at_least(double min) {
-    Range r;
-    r.min = min;
-    return r;
-}
-Range above(double min) {
-    Range r;
-    r.min = min;
-    r.min_exclusive = true;
-    return r;
-}
-// IM names a car of this consist: the message says where its upper bound comes from.
+// IM names a car of this consist: the message says where its upper bound comes from (the lower one
+// is the declared minimum, 2: car 1 moves).
 int read_impacted_car(const InputView& root, int cars) {
-    const std::string expected = "an integer in [2, N], N = " + std::to_string(cars) + " cars in the consist";
+    const double lowest = *root.declaration("impacted_car").minimum;
+    const std::string expected = "an integer in [" + format_number(lowest) + ", N], N = " + std::to_string(cars) + " cars in the consist";
     if (!root.has("impacted_car")) root.fail("impacted_car", "missing required field (expected " + expected + ")");
-    const long long im = root.integer("impacted_car");
-    if (im < 2 || im > cars) {
-        root.fail("impacted_car", "value " + std::to_string(im) + " out of range for \"impacted_car\" (expected " +
-                                      expected + ")");
+    const auto& raw = root.json().at("impacted_car");
+    const double im = raw.is_number() ? raw.get<double>() : lowest;  // not a number: integer() says so below
+    if (std::floor(im) == im && !(im >= lowest && im <= cars)) {
+        root.fail("impacted_car", "value " + format_number(im) + " out of range for \"impacted_car\" (expected " + expected + ")");
     }
-    return static_cast<int>(im);
+    return static_cast<int>(root.integer("impacted_car"));  // its type (the bounds held above)
 }
 
 // PRMT(2) > PRMT(1): the bound is another field, so the message names both.
-double read_t_end(const InputView& integration, double t_start_s, double fallback) {
-    const double t_end_s = integration.number_or("t_end_s", fallback);
+double read_t_end(const InputView& integration, double t_start_s) {
+    const double t_end_s = integration.number("t_end_s");
     if (!(t_end_s > t_start_s)) {
         integration.fail("t_end_s", "value " + format_number(t_end_s) +
                                         " out of range for \"integration.t_end_s\" (expected a number > "
@@ -65,16 +61,17 @@ double read_t_end(const InputView& integration, double t_start_s, double fallbac
     return t_end_s;
 }
 
-// A consist entry may name its type; a car type may carry a free-text description.
-std::vector<std::string_view> car_keys(bool consist_entry) {
+// A car type may carry a free-text description besides the consist entry's car fields.
+std::vector<std::string_view> car_type_keys() {
     std::vector<std::string_view> keys;
-    keys.push_back(consist_entry ? "type" : "description");
+    keys.push_back("description");
     for (const auto& f : car_fields()) keys.push_back(f.key);
     return keys;
 }
 
 // Reads one field of car `index` (1-based) from the override object, else from the car type,
-// else the default. Errors name the car: "car 6 (box-empty): value -1 out of range (...)".
+// else the declared default. Errors name the car: "car 6 (box-empty): value -1 out of range (...)".
+// Both views read through the declaration of consist[].<key>.
 double read_field(const CarField& field, int index, const std::string& type_name,
                   const InputView* overrides, const InputView* type) {
     const std::string who = car_label(index, type_name);
@@ -82,14 +79,14 @@ double read_field(const CarField& field, int index, const std::string& type_name
     if (overrides && overrides->has(field.key)) source = overrides;
     else if (type && type->has(field.key)) source = type;
     if (!source) {
-        if (field.fallback) return *field.fallback;
         const InputView& where = overrides ? *overrides : *type;
-        throw InputError(where.pointer_to(field.key),
-                         who + ": missing required field " + in_quotes(field.key) + " (expected a number " +
-                             field.range.describe() + ", " + std::string(field.unit) + ")");
+        const ParameterDecl& decl = where.declaration(field.key);
+        if (!decl.default_value.is_null()) return where.number(field.key);
+        throw InputError(where.pointer_to(field.key), who + ": missing required field " + in_quotes(field.key) + " (expected a number " +
+                                                          declare::range_of(decl).describe() + ", " + decl.unit + ")");
     }
     try {
-        return source->number(field.key, field.range);
+        return source->number(field.key);
     } catch (const InputError& e) {
         throw InputError(e.pointer(), who + ": " + e.message());
     }
@@ -103,8 +100,8 @@ Car read_car(int index, const InputView& entry, const InputView& car_types, Truc
         type_name = entry.json().get<std::string>();
     } else if (entry.json().is_object()) {
         overrides = entry;
-        entry.only(car_keys(true));
-        type_name = entry.string_or("type", "");
+        entry.only();
+        type_name = entry.string("type");
     } else {
         throw InputError(entry.pointer(), "expected a car type name or a car object, got " +
                                               json_type_name(entry.json()));
@@ -118,8 +115,8 @@ Car read_car(int index, const InputView& entry, const InputView& car_types, Truc
             else if (!names.empty()) message += " (not in /car_types)";
             throw InputError(overrides ? entry.pointer_to("type") : entry.pointer(), message);
         }
-        type = car_types.object(type_name);
-        type->only(car_keys(false));
+        type = car_types.object(type_name).declared_like(entry);  // car_types is open: its cars read as consist entries
+        type->only(car_type_keys());
     }
     Car car;
     car.type = type_name;
@@ -144,28 +141,20 @@ const std::vector<std::string>& truck_friction_choices() {
     return choices;
 }
 
-Problem parse_problem(const nlohmann::json& input) {
-    const InputView root(input, "");
-    root.only({"car_types", "consist", "impact_speed_mph", "impacted_car", "options", "integration"});
+Problem parse_problem(const nlohmann::json& input) { return parse_problem(declarations_of<declared_parameters>().view(input)); }
+
+Problem parse_problem(const InputView& root) {
+    root.only();
     Problem problem;
 
-    if (auto options = root.optional_object("options")) {
-        options->only({"degrees_of_freedom", "truck_friction", "impacted_end_coupled"});
-        if (options->has("degrees_of_freedom")) {
-            const auto s = options->choice("degrees_of_freedom", dof_choices());
-            const auto at = std::find(dof_choices().begin(), dof_choices().end(), s) - dof_choices().begin();
-            problem.dof = static_cast<DegreesOfFreedom>(at + 1);
-        }
-        if (options->has("truck_friction")) {
-            problem.truck_friction = options->choice("truck_friction", truck_friction_choices()) == "viscous"
-                                         ? TruckFriction::viscous
-                                         : TruckFriction::coulomb;
-        }
-        problem.impacted_end_coupled = options->boolean_or("impacted_end_coupled", false);
-    }
+    const InputView options = root.object("options");  // declared {} by default
+    options.only();
+    const auto dof = options.choice("degrees_of_freedom");
+    problem.dof = static_cast<DegreesOfFreedom>(std::find(dof_choices().begin(), dof_choices().end(), dof) - dof_choices().begin() + 1);
+    problem.truck_friction = options.choice("truck_friction") == "viscous" ? TruckFriction::viscous : TruckFriction::coulomb;
+    problem.impacted_end_coupled = options.boolean("impacted_end_coupled");
 
-    const nlohmann::json empty = nlohmann::json::object();
-    const InputView car_types = root.has("car_types") ? root.object("car_types") : InputView(empty, "/car_types");
+    const InputView car_types = root.object("car_types");  // declared {} by default
     const auto consist = root.array("consist", 2);
     for (std::size_t i = 0; i < consist.size(); ++i) {
         problem.cars.push_back(read_car(static_cast<int>(i + 1), consist[i], car_types, problem.truck_friction));
@@ -184,18 +173,17 @@ Problem parse_problem(const nlohmann::json& input) {
         }
     }
 
-    problem.impact_speed_mph = root.number("impact_speed_mph", at_least(0.0));
+    problem.impact_speed_mph = root.number("impact_speed_mph");
     problem.impacted_car = read_impacted_car(root, n);
 
-    if (auto integ = root.optional_object("integration")) {
-        integ->only({"t_start_s", "t_end_s", "step_s", "accuracy", "print_step_s"});
-        auto& c = problem.integration;
-        c.t_start_s = integ->number_or("t_start_s", c.t_start_s);
-        c.t_end_s = read_t_end(*integ, c.t_start_s, c.t_end_s);
-        c.step_s = integ->number_or("step_s", c.step_s, above(0.0));
-        c.accuracy = integ->number_or("accuracy", c.accuracy, above(0.0));
-        c.print_step_s = integ->number_or("print_step_s", c.print_step_s, above(0.0));
-    }
+    const InputView integ = root.object("integration");  // declared {} by default
+    integ.only();
+    auto& c = problem.integration;
+    c.t_start_s = integ.number("t_start_s");
+    c.t_end_s = read_t_end(integ, c.t_start_s);
+    c.step_s = integ.number("step_s");
+    c.accuracy = integ.number("accuracy");
+    c.print_step_s = integ.number("print_step_s");
     return problem;
 }
 

@@ -4,9 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/train/declarations.hpp"
 #include "models/train/input.hpp"
 #include "models/train/plugin.hpp"
 #include "sweep/error.hpp"
+#include "sweep/input_declarations.hpp"
 
 namespace {
 
@@ -196,3 +198,16 @@ TEST(TrainInput, EveryInputPathIsDeclared) {
 }
 
 }  // namespace
+
+// The model reads its input through its declarations: every field it reads is declared (a read of
+// an undeclared one throws std::logic_error), and a consist with an override object under each
+// truck-friction option reads every declared field.
+TEST(TrainInput, ReadsEveryDeclaredFieldThroughItsDeclaration) {
+    const sweep::InputDeclarations decls(declared_parameters(), true);
+    json in = input();
+    in["consist"][1] = {{"type", "tank"}, {"weight_kips", 90.0}};
+    parse_problem(decls.view(in));
+    in["options"] = {{"truck_friction", "viscous"}};
+    parse_problem(decls.view(in));
+    EXPECT_EQ(decls.unread(), std::vector<std::string>{});
+}

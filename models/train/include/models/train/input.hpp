@@ -18,12 +18,16 @@
 #include <nlohmann/json.hpp>
 
 #include "models/train/params.hpp"
+#include "sweep/input.hpp"
 
 namespace sweep::models::train {
 
 // Throws sweep::InputError with a pointer relative to `input` and a message naming the car and
 // field for bad car data.
 Problem parse_problem(const nlohmann::json& input);
+// The same, read through `root`: a view of the model's declarations (sweep/input_declarations.hpp),
+// e.g. one that records what is read.
+Problem parse_problem(const InputView& root);
 
 // The option spellings (index = enum value - 1).
 const std::vector<std::string>& dof_choices();
