@@ -5,7 +5,7 @@
 
 #include "models/analytic/indices.hpp"
 #include "models/analytic/plugin.hpp"
-#include "sweep/input.hpp"
+#include "sweep/input_declarations.hpp"
 
 namespace sweep::models {
 namespace {
@@ -22,13 +22,35 @@ struct Params {
     std::vector<double> x, a;
 };
 
+const std::vector<ParameterDecl>& declared_parameters() {
+    static const std::vector<ParameterDecl> decls = [] {
+        std::vector<ParameterDecl> d = {{.path = "a",
+                                         .type = ValueType::array,
+                                         .unit = "1",
+                                         .default_value = default_a,
+                                         .description = "coefficients a_i >= 0, one per input (k = length, at most 20)"}};
+        d.push_back({.path = "a[]", .type = ValueType::number, .unit = "1", .minimum = 0.0, .description = "coefficient a_i"});
+        for (std::size_t i = 0; i < max_inputs; ++i) {
+            d.push_back(
+                {.path = input_name(i),
+                 .type = ValueType::number,
+                 .unit = "1",
+                 .default_value = 0.5,
+                 .minimum = 0.0,
+                 .maximum = 1.0,
+                 .description = "input " + std::to_string(i + 1) + " (only with at least " + std::to_string(i + 1) + " coefficients)"});
+        }
+        return d;
+    }();
+    return decls;
+}
+
+// The bounds and defaults are the declarations'.
 Params parse(const json& input) {
-    const InputView in(input, "");
-    std::vector<std::string> names = {"a"};
-    for (std::size_t i = 0; i < max_inputs; ++i) names.push_back(input_name(i));
-    in.only(std::vector<std::string_view>(names.begin(), names.end()));
+    const InputView in = declarations_of<declared_parameters>().view(input);
+    in.only();
     Params p;
-    p.a = in.has("a") ? in.numbers("a", Range{.min = 0.0}, 1) : default_a;
+    p.a = in.numbers("a", {}, 1);
     if (p.a.size() > max_inputs) in.fail("a", "expected at most " + std::to_string(max_inputs) + " coefficients, got " + std::to_string(p.a.size()));
     for (std::size_t i = 0; i < max_inputs; ++i) {
         if (i >= p.a.size()) {
@@ -37,7 +59,7 @@ Params parse(const json& input) {
             }
             continue;
         }
-        p.x.push_back(in.number_or(input_name(i), 0.5, Range{.min = 0.0, .max = 1.0}));
+        p.x.push_back(in.number(input_name(i)));
     }
     return p;
 }
@@ -61,20 +83,7 @@ public:
         return "Saltelli & Sobol' (1995) G function y = prod (|4 x_i - 2| + a_i) / (1 + a_i) (analytic Sobol' indices)";
     }
 
-    const std::vector<ParameterDecl>& parameters() const override {
-        static const std::vector<ParameterDecl> decls = [] {
-            std::vector<ParameterDecl> d = {{.path = "a", .type = ValueType::array, .unit = "1", .default_value = default_a,
-                                             .description = "coefficients a_i >= 0, one per input (k = length, at most 20)"}};
-            d.push_back({.path = "a[]", .type = ValueType::number, .unit = "1", .minimum = 0.0, .description = "coefficient a_i"});
-            for (std::size_t i = 0; i < max_inputs; ++i) {
-                d.push_back({.path = input_name(i), .type = ValueType::number, .unit = "1", .default_value = 0.5, .minimum = 0.0,
-                             .maximum = 1.0, .description = "input " + std::to_string(i + 1) + " (only with at least " +
-                                                             std::to_string(i + 1) + " coefficients)"});
-            }
-            return d;
-        }();
-        return decls;
-    }
+    const std::vector<ParameterDecl>& parameters() const override { return declared_parameters(); }
     const std::vector<OutputDecl>& outputs() const override {
         static const std::vector<OutputDecl> decls = {{"y", "1", "the function's value; " + indices_text(), false, ""}};
         return decls;

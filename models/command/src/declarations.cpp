@@ -21,6 +21,11 @@ std::vector<ParameterDecl> command_parameters() {
     return d;
 }
 
+const std::vector<ParameterDecl>& declared_command_parameters() {
+    static const std::vector<ParameterDecl> decls = command_parameters();
+    return decls;
+}
+
 std::vector<ParameterDecl> study_parameters(const json& base) {
     using namespace sweep::declare;
     auto d = command_parameters();

@@ -10,6 +10,8 @@ namespace sweep::models::command {
 
 // "command" and its fields, as documentation (the model's check() reads them).
 std::vector<ParameterDecl> command_parameters();
+// The same, built once: what the model reads "command" through (spec.hpp, command_view).
+const std::vector<ParameterDecl>& declared_command_parameters();
 
 // command_parameters() plus one open declaration for each other top-level key of `base`.
 std::vector<ParameterDecl> study_parameters(const json& base);

@@ -73,7 +73,7 @@ public:
     CommandModel() : parameters_(command_parameters()) {}
     CommandModel(const json& base, fs::path study_dir) : parameters_(study_parameters(base)), study_dir_(std::move(study_dir)) {
         if (!base.contains("command")) throw InputError("/command", "missing required field (expected the program to run)");
-        const InputView command(base.at("command"), "/command");
+        const InputView command = command_view(base);
         const CommandSpec spec = parse_spec(command);
         outputs_ = parse_declared_outputs(command);
         if (spec.input == InputKind::template_file) {
@@ -153,7 +153,7 @@ private:
     CommandSpec checked_spec(const json& input) const {
         if (!specialised_) throw InputError("/command", "the command model runs only inside a study (its declarations come from it)");
         if (!input.contains("command")) throw InputError("/command", "missing required field (expected the program to run)");
-        CommandSpec spec = parse_spec(InputView(input.at("command"), "/command"));
+        CommandSpec spec = parse_spec(command_view(input));
         if (spec.input == InputKind::template_file && spec.template_name != template_name_) {
             throw InputError("/command/input/template",
                              "the template cannot differ from run to run (the study's base names " + template_name_ + ")");

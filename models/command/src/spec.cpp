@@ -2,6 +2,9 @@
 
 #include <set>
 
+#include "declarations.hpp"
+#include "sweep/input_declarations.hpp"
+
 namespace sweep::models::command {
 namespace {
 
@@ -23,8 +26,7 @@ std::string local_file(const InputView& in, std::string_view key) {
 }
 
 void read_input(const InputView& command, CommandSpec& spec) {
-    if (!command.has("input")) return;
-    const InputView input = command.object("input");
+    const InputView input = command.object("input");  // declared {} by default
     if (input.json().empty()) return;  // {}: the program reads no input file
     input.only({"json", "template", "file"});
     if (input.has("json") == input.has("template")) input.fail("expected exactly one of \"json\" or \"template\"");
@@ -56,8 +58,7 @@ void read_outputs(const InputView& command, CommandSpec& spec) {
 }
 
 void read_env(const InputView& command, CommandSpec& spec) {
-    if (!command.has("env")) return;
-    const InputView env = command.object("env");
+    const InputView env = command.object("env");  // declared {} by default
     for (const auto& [key, value] : env.json().items()) {
         if (key.empty() || key.find('=') != std::string::npos) env.fail(key, "expected an environment variable name without \"=\"");
         spec.env[key] = env.string(key);
@@ -66,21 +67,25 @@ void read_env(const InputView& command, CommandSpec& spec) {
 
 }  // namespace
 
+InputView command_view(const json& input) { return declarations_of<declared_command_parameters>().view(input).object("command"); }
+
+// The defaults and bounds are the declarations' (declarations.cpp); "input", "outputs", "env" and
+// "declare" are open objects, read here field by field.
 CommandSpec parse_spec(const InputView& command) {
-    command.only({"argv", "shell", "workdir", "input", "outputs", "timeout_s", "env", "inherit_env", "declare"});
+    command.only();
     CommandSpec spec;
     for (const auto& element : command.array("argv", 1)) spec.argv.push_back(string_element(element));
-    spec.shell = command.boolean_or("shell", false);
+    spec.shell = command.boolean("shell");
     if (spec.shell && spec.argv.size() != 1) {
         command.fail("argv",
                      "with \"shell\": true, expected one string (the command line /bin/sh runs), got " + std::to_string(spec.argv.size()));
     }
-    if (command.has("workdir")) command.choice("workdir", {"per-run"});
+    command.choice("workdir");  // one choice: per-run
     read_input(command, spec);
     read_outputs(command, spec);
-    spec.timeout_s = command.number_or("timeout_s", 600.0, {.min = 0.0, .min_exclusive = true});
+    spec.timeout_s = command.number("timeout_s");
     read_env(command, spec);
-    spec.inherit_env = command.boolean_or("inherit_env", false);
+    spec.inherit_env = command.boolean("inherit_env");
     return spec;
 }
 

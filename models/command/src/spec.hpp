@@ -28,7 +28,10 @@ struct CommandSpec {
     bool inherit_env = false;
 };
 
-// Reads `command` (the InputView's pointer is "/command"); throws InputError naming the field.
+// The "command" object of a model input, read through the model's declarations (pointer "/command").
+InputView command_view(const json& input);
+
+// Reads `command` (a command_view); throws InputError naming the field.
 CommandSpec parse_spec(const InputView& command);
 
 // `command.declare.outputs`: [{name, unit, description}]; at least one, names unique.
