@@ -41,6 +41,10 @@ InputDeclarations::InputDeclarations(const std::vector<ParameterDecl>& decls, bo
         nodes_[at].decl = &decl;
         nodes_[at].range = declare::range_of(decl);
     }
+    // (views into the children's keys: taken once nodes_ no longer moves)
+    for (auto& node : nodes_) {
+        for (std::uint32_t c : node.children) node.keys.push_back(nodes_[c].key);
+    }
     read_.assign(nodes_.size(), 0);
 }
 
@@ -55,9 +59,17 @@ std::uint32_t InputDeclarations::add_child(std::uint32_t parent, std::string key
     return index;
 }
 
+// Models read their whole input every run: one pass over the parent's keys, lengths first.
 std::optional<std::uint32_t> InputDeclarations::find_child(std::uint32_t parent, std::string_view key) const {
-    for (std::uint32_t c : nodes_[parent].children) {
-        if (nodes_[c].key == key) return c;
+    const Node& p = nodes_[parent];
+    if (p.keys.size() != p.children.size()) {  // still building
+        for (std::uint32_t c : p.children) {
+            if (nodes_[c].key == key) return c;
+        }
+        return std::nullopt;
+    }
+    for (std::size_t i = 0; i < p.keys.size(); ++i) {
+        if (p.keys[i].size() == key.size() && p.keys[i] == key) return p.children[i];
     }
     return std::nullopt;
 }
@@ -139,9 +151,7 @@ InputView InputView::declared_like(const InputView& like) const { return InputVi
 
 void InputView::only() const {
     if (!decls_) throw std::logic_error("only() without a list needs a view read through declarations");
-    std::vector<std::string_view> known;
-    for (std::uint32_t c : decls_->node(node_).children) known.push_back(decls_->node(c).key);
-    only(known);
+    only(decls_->node(node_).keys);
 }
 
 }  // namespace sweep

@@ -43,6 +43,7 @@ public:
         std::string path;                     // "vehicle.supports[].x_in"
         Range range;                          // the declared bounds
         std::vector<std::uint32_t> children;
+        std::vector<std::string_view> keys;  // the children's keys, side by side: what a read scans and only() accepts
     };
     static constexpr std::uint32_t root = 0;
     const Node& node(std::uint32_t index) const { return nodes_[index]; }
