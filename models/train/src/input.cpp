@@ -98,6 +98,7 @@ Car read_car(int index, const InputView& entry, const InputView& car_types, Truc
     std::optional<InputView> type;
     if (entry.json().is_string()) {
         type_name = entry.json().get<std::string>();
+        if (type_name.empty()) throw InputError(entry.pointer(), "expected a car type name or a car object, got an empty string");
     } else if (entry.json().is_object()) {
         overrides = entry;
         entry.only();

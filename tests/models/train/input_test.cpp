@@ -87,6 +87,14 @@ TEST(TrainInput, NegativeWeightNamesTheCarAndField) {
     expect_error(in, "/car_types/box/weight_kips", "car 3 (box): value -29 out of range (expected a number > 0)");
 }
 
+// A consist entry "" names no car type and gives no field: refused (it once read through a null
+// car type).
+TEST(TrainInput, AnEmptyCarTypeNameIsRefused) {
+    json in = input();
+    in["consist"][1] = "";
+    expect_error(in, "/consist/1", "expected a car type name or a car object, got an empty string");
+}
+
 TEST(TrainInput, OverrideErrorPointsAtTheOverride) {
     json in = input();
     in["consist"][0] = {{"type", "tank"}, {"lading_weight_kips", -1.0}};
