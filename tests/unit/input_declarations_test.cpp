@@ -101,6 +101,8 @@ TEST(InputDeclarations, AReadTheDeclarationsDoNotCoverIsAProgrammingError) {
               "logic_error: the model's read of \"mode\": its choices are declared: read it without them");
     EXPECT_EQ(error_of([&] { in.choice("name"); }),
               "logic_error: the model's read of \"name\": declares no choices: read it with string()");
+    const InputView undeclared(j, "");
+    EXPECT_EQ(error_of([&] { undeclared.choice("mode"); }), "logic_error: choice(\"mode\") without choices, read without declarations");
 }
 
 TEST(InputDeclarations, InsideAnOpenContainerTheViewIsUndeclared) {

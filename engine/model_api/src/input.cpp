@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace sweep {
 namespace {
@@ -226,6 +227,7 @@ std::string InputView::choice(std::string_view key, const std::vector<std::strin
     const Read r = read(key, ValueType::string, {});
     if (decls_ && !given.empty()) misuse(r.node, "its choices are declared: read it without them");
     if (decls_ && r.choices->empty()) misuse(r.node, "declares no choices: read it with string()");
+    if (!decls_ && given.empty()) throw std::logic_error("choice(\"" + std::string(key) + "\") without choices, read without declarations");
     const auto& choices = decls_ ? *r.choices : given;
     const nlohmann::json* present_value = present(key);
     if (!present_value && r.fallback) return r.fallback->get<std::string>();
