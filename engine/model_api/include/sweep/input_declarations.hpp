@@ -28,6 +28,7 @@ public:
     // `decls` must outlive this index (models keep theirs in a function-local static). With
     // `record_reads` (tests only: not thread-safe) every declaration a view reads is noted.
     explicit InputDeclarations(const std::vector<ParameterDecl>& decls, bool record_reads = false);
+    InputDeclarations(std::vector<ParameterDecl>&&, bool = false) = delete;  // it would point into a temporary
 
     // The root view of a model input (`pointer` relative to it, "" for the root).
     InputView view(const nlohmann::json& input, std::string pointer = "") const;
