@@ -13,6 +13,9 @@ add_subdirectory(models/common)
 foreach(model IN LISTS SWEEP_PRESENT_MODELS)  # each model built has its tests
   add_subdirectory(models/${model})
 endforeach()
+if(NOT "command" IN_LIST SWEEP_PRESENT_MODELS)  # always built (models/CMakeLists.txt), so always tested
+  add_subdirectory(models/command)
+endif()
 if(benchmark_FOUND)  # Google Benchmark is optional: benchmarks are built, not run by ctest
   add_subdirectory(bench)
 endif()
