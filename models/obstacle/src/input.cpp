@@ -6,6 +6,7 @@
 #include "models/obstacle/declarations.hpp"
 #include "models/obstacle/input.hpp"
 #include "sweep/input_declarations.hpp"
+#include "sweep/parameter_builder.hpp"
 
 // Every range, default and choice list is the declaration's (declarations.cpp): this file states
 // only the rules between fields.
@@ -57,14 +58,26 @@ SupportInput parse_support(const InputView& in) {
     return s;
 }
 
+// x_in of a bottom-profile point. Outside its declared range (>= 0 for the prime mover, <= 0 for the
+// trailer) the point is on the wrong side of the hitch, and the message says so.
+double profile_x(const InputView& point) {
+    const Range range = declare::range_of(point.declaration("x_in"));
+    const auto it = point.json().find("x_in");
+    if (it != point.json().end() && it->is_number() && !range.contains(it->get<double>())) {
+        const bool trailer = range.max.has_value();
+        point.fail("x_in", std::string("bottom-profile point ") + (trailer ? "ahead of" : "behind") + " the hitch (expected x_in " +
+                               range.describe() + ")");
+    }
+    return point.number("x_in");
+}
+
 std::vector<ProfilePoint> parse_profile(const InputView& parent, std::string_view key) {
     const auto items = parent.array(key);
     if (items.empty()) parent.fail(key, "empty bottom profile (expected at least 1 point {x_in, z_in}, front to rear)");
     std::vector<ProfilePoint> out;
     for (std::size_t i = 0; i < items.size(); ++i) {
         items[i].only();
-        // x_in >= 0 (prime mover: at or ahead of the hitch) or <= 0 (trailer), as declared
-        ProfilePoint p{items[i].number("x_in"), items[i].number("z_in")};
+        ProfilePoint p{profile_x(items[i]), items[i].number("z_in")};
         if (i > 0 && !(p.x_in < out.back().x_in))  // E20: CLEAR needs strictly decreasing x
             items[i].fail("x_in", "bottom profile not ordered front to rear (expected x_in < " + num(out.back().x_in) + ")");
         out.push_back(p);

@@ -55,6 +55,11 @@ TEST(ObstacleInput, TrailerFieldsForAOneUnitVehicle) {
               "/vehicle/trailer: trailer data given for a one-unit vehicle (expected no trailer when unit_count = 1)");
 }
 
+TEST(ObstacleInput, BottomProfilePointOnTheWrongSideOfTheHitch) {
+    EXPECT_EQ(error_of("m151", [](auto& in) { in["vehicle"]["bottom_profile"][5]["x_in"] = -1.0; }),
+              "/vehicle/bottom_profile/5/x_in: bottom-profile point behind the hitch (expected x_in >= 0)");
+}
+
 TEST(ObstacleInput, MoreMistakesNamedByField) {
     EXPECT_EQ(error_of("m151", [](auto& in) { in["vehicle"]["bottom_profile"][3]["x_in"] = 90.0; }),
               "/vehicle/bottom_profile/3/x_in: bottom profile not ordered front to rear (expected x_in < 88)");
