@@ -4,7 +4,7 @@
 # Position-independent: a model plug-in (a shared library built out of tree against the installed
 # model API, sweep/plugin.hpp) links it.
 include(GNUInstallDirs)
-add_library(sweep_model_api STATIC model_api/src/input.cpp)
+add_library(sweep_model_api STATIC model_api/src/input.cpp model_api/src/input_declarations.cpp)
 set_target_properties(sweep_model_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sweep_model_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/model_api/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -4,9 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/train/declarations.hpp"
 #include "models/train/input.hpp"
 #include "models/train/plugin.hpp"
 #include "sweep/error.hpp"
+#include "sweep/input_declarations.hpp"
 
 namespace {
 
@@ -83,6 +85,14 @@ TEST(TrainInput, NegativeWeightNamesTheCarAndField) {
     json in = input();
     in["car_types"]["box"]["weight_kips"] = -29.0;
     expect_error(in, "/car_types/box/weight_kips", "car 3 (box): value -29 out of range (expected a number > 0)");
+}
+
+// A consist entry "" names no car type and gives no field: refused (it once read through a null
+// car type).
+TEST(TrainInput, AnEmptyCarTypeNameIsRefused) {
+    json in = input();
+    in["consist"][1] = "";
+    expect_error(in, "/consist/1", "expected a car type name or a car object, got an empty string");
 }
 
 TEST(TrainInput, OverrideErrorPointsAtTheOverride) {
@@ -196,3 +206,16 @@ TEST(TrainInput, EveryInputPathIsDeclared) {
 }
 
 }  // namespace
+
+// The model reads its input through its declarations: every field it reads is declared (a read of
+// an undeclared one throws std::logic_error), and a consist with an override object under each
+// truck-friction option reads every declared field.
+TEST(TrainInput, ReadsEveryDeclaredFieldThroughItsDeclaration) {
+    const sweep::InputDeclarations decls(declared_parameters(), true);
+    json in = input();
+    in["consist"][1] = {{"type", "tank"}, {"weight_kips", 90.0}};
+    parse_problem(decls.view(in));
+    in["options"] = {{"truck_friction", "viscous"}};
+    parse_problem(decls.view(in));
+    EXPECT_EQ(decls.unread(), std::vector<std::string>{});
+}
