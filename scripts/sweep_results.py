@@ -6,6 +6,7 @@
     df = sweep_results.load("results/m151-obstacle.h5")      # one row per run, run_id order
     df[df.status_name == "ok"]                                # clean runs ("failed", "flagged", "not run")
     df.attrs["units"]["clrmin_in"]                             # -> "in"
+    df.flag                                                   # integer outputs: Int64, <NA> for failed runs
     x = sweep_results.series("out.h5", "coupler_force_kips", run_id=3)
     df = sweep_results.load("big.h5", columns=["speed_mph", "peak_load_1r_lb"], where="speed_mph >= 30 and status == ok")
     grid = sweep_results.table("grid.h5")                     # xarray.Dataset: dims = axes, coords, units
@@ -174,6 +175,36 @@ def _column(dataset, start=None, stop=None):
     return values
 
 
+# An integer output (int64 /runs column or /tables grid) stores this in its cells without a value
+# (a failed or not-run run, an index the run did not emit), named by its `missing_value` attribute.
+MISSING_INTEGER = -(2 ** 63)
+
+
+def _missing(dataset, values):
+    """The cells of `values` (read from `dataset`) that hold no value, or None for a column that cannot."""
+    if values.dtype.kind != "i" or "missing_value" not in dataset.attrs:
+        return None
+    return values == dataset.attrs["missing_value"]
+
+
+def _typed(dataset, values):
+    """An integer output as pandas' nullable Int64 (<NA> where no value); any other column as read."""
+    missing = _missing(dataset, values)
+    if missing is None:
+        return values
+    return pd.arrays.IntegerArray(values.astype(np.int64, copy=False), missing)
+
+
+def _testable(dataset, values):
+    """Values as `where` compares them: an integer output's missing cells as NaN (no comparison holds)."""
+    missing = _missing(dataset, values)
+    if missing is None or not missing.any():
+        return values
+    out = values.astype(np.float64)
+    out[missing] = np.nan
+    return out
+
+
 def _status_names(status):
     codes = np.where((status >= 0) & (status <= 3), status, 4).astype(np.int8)
     return pd.Categorical.from_codes(codes, categories=list(STATUS_NAMES.values()) + ["unknown"])
@@ -202,7 +233,7 @@ def _read(runs, names, where):
     parts = {n: [] for n in names}
     for start in range(0, total, BLOCK_ROWS):
         stop = min(total, start + BLOCK_ROWS)
-        keep = where.mask({n: _column(runs[n], start, stop) for n in where.columns})
+        keep = where.mask({n: _testable(runs[n], _column(runs[n], start, stop)) for n in where.columns})
         if not keep.any():
             continue
         for n in names:
@@ -231,7 +262,7 @@ def load(path, columns=None, where=None):
         data = _read(runs, names, test)
         frame = pd.DataFrame(index=pd.RangeIndex(len(next(iter(data.values()))) if data else 0))
         for name in names:  # one block per column: no consolidated copy of the whole table
-            frame[name] = data.pop(name)
+            frame[name] = _typed(runs[name], data.pop(name))
         if "status" in frame:
             frame["status_name"] = _status_names(frame["status"].to_numpy())
         if columns is None and "status" in frame and "run_id" in frame:

@@ -64,7 +64,7 @@ Buffer defaults(const ColumnSchema& column, const Pass& pass, const std::vector<
         if (spec && spec->source == columns::Source::case_index) return columns::case_indices(*spec, pass.plan, ids);
         if (spec && spec->source == columns::Source::param) return columns::param_integers(*spec, pass.plan, ids);
         if (column.name == "run_id") return std::vector<std::int64_t>(ids.begin(), ids.end());
-        return std::vector<std::int64_t>(n, 0);
+        return std::vector<std::int64_t>(n, column.role == "output" ? h5::missing_integer : 0);
     case h5::Type::u64: {
         std::vector<std::uint64_t> v(n, 0);
         if (column.name == "point_hash") {
@@ -234,9 +234,7 @@ void write_runs(const h5::File& file, hid_t runs, Scan& scan, const Pass& pass, 
     Targets targets;
     for (const auto* column : pass.columns) {
         targets.columns.push_back(h5::create_column(runs, column->name, column->type, pass.selection.rows(), block_rows, file.path()));
-        h5::write_attr(targets.columns.back().id(), "units", column->units);
-        h5::write_attr(targets.columns.back().id(), "role", column->role);
-        h5::write_attr(targets.columns.back().id(), "description", column->description);
+        columns::write_attrs(targets.columns.back().id(), column->type, column->units, column->role, column->description);
     }
     if (pass.series) {
         h5::create_group(file.id(), "series", file.path());

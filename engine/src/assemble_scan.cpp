@@ -30,17 +30,40 @@ void check_study(const h5::File& file, const std::string& p, const Study& study,
     }
 }
 
-// Copies rows [0, rows) of a numeric dataset to the spool, a slab at a time.
-std::uint64_t spool_dataset(hid_t dataset, h5::Type type, std::uint64_t rows, Spool& spool, const std::string& what) {
+// Copies rows [0, rows) of a numeric dataset to the spool as `type`, a slab at a time. An output
+// stored as a double by an older sweep (integer outputs were float64 columns) goes in as int64
+// with NaN as missing, and the other way round: one file, one type per column.
+std::uint64_t spool_dataset(hid_t dataset, h5::Type stored, h5::Type type, std::uint64_t rows, Spool& spool, const std::string& what) {
     const std::size_t size = element_size(type);
+    const bool to_integers = stored == h5::Type::f64 && type == h5::Type::i64;
     std::vector<unsigned char> slab(std::min(rows, slab_rows) * size);
+    std::vector<double> reals(to_integers ? std::min(rows, slab_rows) : 0);
     const std::uint64_t at = spool.size();
     for (std::uint64_t first = 0; first < rows; first += slab_rows) {
         const std::uint64_t count = std::min(slab_rows, rows - first);
+        if (to_integers) {
+            reals.resize(count);
+            h5::read_rows(dataset, h5::Type::f64, first, count, reals.data(), what);
+            const auto integers = columns::integers_of(reals);
+            spool.append(integers.data(), count * size);
+            continue;
+        }
         h5::read_rows(dataset, type, first, count, slab.data(), what);
         spool.append(slab.data(), count * size);
     }
     return at;
+}
+
+// The type a column has in the new file: an output's as the model declares it (a part of an older
+// sweep may hold it as float64), any other column's as the first part holds it.
+h5::Type wanted_type(h5::Type stored, const std::string& name, const std::string& role, const Model& model) {
+    if (role != "output" || (stored != h5::Type::f64 && stored != h5::Type::i64)) return stored;
+    const auto which = columns::output_of(model, name);
+    return which ? columns::output(model, which->first, which->second).type : stored;
+}
+
+bool convertible(h5::Type stored, h5::Type type) {
+    return stored == type || (stored == h5::Type::f64 && type == h5::Type::i64) || (stored == h5::Type::i64 && type == h5::Type::f64);
 }
 
 // The column in the study's schema (the first part to hold it gives its attributes).
@@ -53,12 +76,13 @@ ColumnSchema& schema_column(hid_t dataset, const std::string& name, const std::s
         const bool from_plan = spec != context.derived.end() && (spec->second.source == columns::Source::param ||
                                                                  spec->second.source == columns::Source::case_index ||
                                                                  spec->second.source == columns::Source::case_label);
-        ColumnSchema column{name, type, h5::read_attr_string(dataset, "units"), h5::read_attr_string(dataset, "role"),
+        const auto role = h5::read_attr_string(dataset, "role");
+        ColumnSchema column{name, wanted_type(type, name, role, context.model), h5::read_attr_string(dataset, "units"), role,
                             h5::read_attr_string(dataset, "description"), columns.size(), from_plan};
         it = columns.emplace(name, std::move(column)).first;
         if (name == "run_id") scan.schema.run_id = it->second.index;
         if (name == "status") scan.schema.status = it->second.index;
-    } else if (it->second.type != type) {
+    } else if (it->second.type != type && !(it->second.role == "output" && convertible(type, it->second.type))) {
         throw InputError("", p + ": /runs/" + name + " has another type than in the other parts");
     }
     if (type == h5::Type::str && !it->second.from_plan) {
@@ -111,7 +135,7 @@ void spool_runs(const h5::File& file, Part& part, const ScanContext& context, Sc
         if (h5::length(d.id()) != part.rows) throw InputError("", p + ": /runs/run_id and /runs/" + name + " differ in length");
         if (part.column_at.size() < scan.schema.columns.size()) part.column_at.resize(scan.schema.columns.size(), absent);
         if (column.from_plan) continue;
-        part.column_at[column.index] = spool_dataset(d.id(), column.type, part.rows, context.spool, p + ": /runs/" + name);
+        part.column_at[column.index] = spool_dataset(d.id(), columns::type_of(d.id()), column.type, part.rows, context.spool, p + ": /runs/" + name);
     }
     h5::Handle status = open_dataset(runs.id(), "status", p + ": /runs/status");
     cover(ids.id(), status.id(), part, context.selection, scan);
@@ -132,8 +156,8 @@ void spool_series(const h5::File& file, Part& part, const ScanContext& context) 
         std::uint64_t last = 0;
         h5::read_rows(offsets.id(), h5::Type::u64, part.rows, 1, &last, p + ": /" + name + "/offsets");
         if (last != h5::length(values.id())) throw InputError("", p + ": /" + name + "/offsets does not end at the length of its values");
-        part.offsets_at[k] = spool_dataset(offsets.id(), h5::Type::u64, part.rows + 1, context.spool, p + ": /" + name + "/offsets");
-        part.values_at[k] = spool_dataset(values.id(), h5::Type::f64, last, context.spool, p + ": /" + name + "/values");
+        part.offsets_at[k] = spool_dataset(offsets.id(), h5::Type::u64, h5::Type::u64, part.rows + 1, context.spool, p + ": /" + name + "/offsets");
+        part.values_at[k] = spool_dataset(values.id(), h5::Type::f64, h5::Type::f64, last, context.spool, p + ": /" + name + "/values");
     }
 }
 

@@ -87,7 +87,8 @@ Spec output(const Model& model, std::uint32_t output, std::int32_t index) {
                           std::to_string(outputs.size()));
     }
     const auto& decl = outputs[output];
-    Spec spec{decl.name, h5::Type::f64, Source::output, decl.unit, "output", decl.description};
+    const auto type = decl.type == ValueType::integer ? h5::Type::i64 : h5::Type::f64;
+    Spec spec{decl.name, type, Source::output, decl.unit, "output", decl.description};
     spec.output = output;
     spec.index = index;
     if (decl.indexed) {
@@ -98,6 +99,30 @@ Spec output(const Model& model, std::uint32_t output, std::int32_t index) {
         spec.description += " (index " + idx + ")";
     }
     return spec;
+}
+
+// (output, index) of a stored column of model outputs, if it is one of this model's.
+std::optional<std::pair<std::uint32_t, std::int32_t>> output_of(const Model& model, const std::string& column) {
+    const auto& outputs = model.outputs();
+    for (std::uint32_t o = 0; o < outputs.size(); ++o) {
+        const auto& decl = outputs[o];
+        if (!decl.indexed) {
+            if (decl.name == column) return std::make_pair(o, -1);
+            continue;
+        }
+        const auto brace = decl.name.find("{i}");
+        const std::string prefix = brace == std::string::npos ? decl.name + "_" : decl.name.substr(0, brace);
+        const std::string suffix = brace == std::string::npos ? "" : decl.name.substr(brace + 3);
+        if (column.size() <= prefix.size() + suffix.size() || column.rfind(prefix, 0) != 0 ||
+            column.compare(column.size() - suffix.size(), suffix.size(), suffix) != 0) {
+            continue;
+        }
+        const std::string digits = column.substr(prefix.size(), column.size() - prefix.size() - suffix.size());
+        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const auto index = static_cast<std::int32_t>(std::stol(digits));
+        if (output(model, o, index).name == column) return std::make_pair(o, index);
+    }
+    return std::nullopt;
 }
 
 std::vector<double> param_numbers(const Spec& spec, const RunPlan& plan, const std::vector<std::uint64_t>& run_ids) {
@@ -151,10 +176,20 @@ std::vector<std::string> param_strings(const Spec& spec, const RunPlan& plan, co
     return out;
 }
 
-void write_attrs(hid_t dataset, const Spec& spec) {
-    h5::write_attr(dataset, "units", spec.units);
-    h5::write_attr(dataset, "role", spec.role);
-    h5::write_attr(dataset, "description", spec.description);
+std::vector<std::int64_t> integers_of(const std::vector<double>& values) {
+    std::vector<std::int64_t> out;
+    out.reserve(values.size());
+    for (double v : values) out.push_back(!std::isfinite(v) ? h5::missing_integer : static_cast<std::int64_t>(v));
+    return out;
+}
+
+void write_attrs(hid_t dataset, const Spec& spec) { write_attrs(dataset, spec.type, spec.units, spec.role, spec.description); }
+
+void write_attrs(hid_t dataset, h5::Type type, const std::string& units, const std::string& role, const std::string& description) {
+    h5::write_attr(dataset, "units", units);
+    h5::write_attr(dataset, "role", role);
+    h5::write_attr(dataset, "description", description);
+    if (type == h5::Type::i64 && role == "output") h5::write_attr(dataset, h5::missing_attr, h5::missing_integer);
 }
 
 h5::Type type_of(hid_t dataset) {

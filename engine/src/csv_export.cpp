@@ -1,6 +1,7 @@
 // sweep export: /runs as CSV, read and written `block_rows` rows at a time in run_id order.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <optional>
 #include <ostream>
 
@@ -41,7 +42,10 @@ public:
             kind_ = Kind::boolean;
             memory_type_ = h5::Handle(H5Tget_native_type(type.id(), H5T_DIR_DEFAULT), H5Tclose, what_);
             break;
-        case H5T_INTEGER: kind_ = H5Tget_sign(type.id()) == H5T_SGN_NONE ? Kind::unsigned_int : Kind::signed_int; break;
+        case H5T_INTEGER:
+            kind_ = H5Tget_sign(type.id()) == H5T_SGN_NONE ? Kind::unsigned_int : Kind::signed_int;
+            has_missing_ = kind_ == Kind::signed_int && h5::read_attr_number(dataset_.id(), h5::missing_attr).has_value();
+            break;
         default: kind_ = Kind::real;
         }
     }
@@ -78,7 +82,9 @@ public:
         case Kind::text: out += csv_escape(texts_[row]); return;
         case Kind::boolean: out += flags_[row] ? "true" : "false"; return;
         case Kind::unsigned_int: out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, uints_[row]).ptr); return;
-        case Kind::signed_int: out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, ints_[row]).ptr); return;
+        case Kind::signed_int:  // an integer output without a value: an empty cell
+            if (!missing(ints_[row])) out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, ints_[row]).ptr);
+            return;
         case Kind::real: out += shortest_text(reals_[row]); return;
         }
     }
@@ -93,12 +99,17 @@ public:
         switch (kind_) {
         case Kind::boolean: v.assign(flags_.begin(), flags_.end()); break;
         case Kind::unsigned_int: v.assign(uints_.begin(), uints_.end()); break;
-        case Kind::signed_int: v.assign(ints_.begin(), ints_.end()); break;
+        case Kind::signed_int:
+            v.resize(ints_.size());
+            for (std::size_t i = 0; i < ints_.size(); ++i) v[i] = missing(ints_[i]) ? std::nan("") : static_cast<double>(ints_[i]);
+            break;
         default: v = reals_;
         }
     }
 
 private:
+    bool missing(std::int64_t v) const { return has_missing_ && v == h5::missing_integer; }
+
     void read_raw(hid_t memory_type, std::uint64_t first, std::uint64_t count, void* out) {
         if (count == 0) return;
         h5::Handle file_space(H5Dget_space(dataset_.id()), H5Sclose, what_ + ": space");
@@ -112,6 +123,7 @@ private:
     h5::Handle dataset_;
     h5::Handle memory_type_;
     Kind kind_ = Kind::real;
+    bool has_missing_ = false;  // an integer output: missing_value cells have no value
     std::vector<double> reals_;
     std::vector<std::int64_t> ints_;
     std::vector<std::uint64_t> uints_;

@@ -85,6 +85,16 @@ bool is_enum(hid_t dataset) {
     return H5Tget_class(type.id()) == H5T_ENUM;
 }
 
+// An int64 column read as doubles: its missing cells (missing_integer, exactly -2^63 as a double) as NaN.
+void missing_as_nan(hid_t dataset, double* values, std::size_t count) {
+    Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
+    if (H5Tget_class(type.id()) != H5T_INTEGER || H5Tget_size(type.id()) != 8 || H5Tget_sign(type.id()) == H5T_SGN_NONE) return;
+    constexpr double missing = static_cast<double>(missing_integer);
+    for (std::size_t i = 0; i < count; ++i) {
+        if (values[i] == missing) values[i] = std::numeric_limits<double>::quiet_NaN();
+    }
+}
+
 }  // namespace
 
 hid_t native(Type type) {
@@ -301,6 +311,7 @@ void read_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t coun
     hsize_t n[1] = {count};
     Handle memory_space(H5Screate_simple(1, n, nullptr), H5Sclose, what + ": memory space");
     check(H5Dread(dataset, native(type), memory_space.id(), file_space.id(), string_transfer().id(), out), what + ": reading rows");
+    if (type == Type::f64) missing_as_nan(dataset, static_cast<double*>(out), count);
 }
 
 std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what) {
@@ -326,6 +337,7 @@ std::vector<double> read_doubles(hid_t dataset, const std::string& what) {
     }
     std::vector<double> values(length(dataset));
     if (!values.empty()) check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, string_transfer().id(), values.data()), what + ": reading");
+    missing_as_nan(dataset, values.data(), values.size());
     return values;
 }
 

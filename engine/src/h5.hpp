@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <climits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,7 +40,13 @@ void silence_errors();  // no HDF5 error stack on stderr: we throw instead
 
 // b8: a boolean, stored as h5py stores numpy bools (an int8 enum FALSE = 0, TRUE = 1), held as int8.
 enum class Type { f64, i64, u64, i8, str, b8 };
-hid_t native(Type type);  // H5T_NATIVE_* or the boolean enum (a string type is made per use)
+hid_t native(Type type);
+
+// The cell of an integer output (an int64 column with role "output", and its /tables grid) that
+// holds no value: a failed or not-run run, an index the run did not emit. Written as the column's
+// `missing_value` attribute; read as a double (read_rows with f64, read_doubles) it is NaN.
+inline constexpr std::int64_t missing_integer = INT64_MIN;
+inline constexpr const char* missing_attr = "missing_value";  // H5T_NATIVE_* or the boolean enum (a string type is made per use)
 Handle string_type();     // variable-length UTF-8 string
 // A transfer list whose conversion buffer is 64 KiB: HDF5's default callocs 1 MiB for every read
 // or write that converts (strings, narrower integers).
@@ -107,6 +114,7 @@ void append(hid_t dataset, const std::vector<double>& values, std::uint64_t& len
 void write_string_dataset(hid_t parent, const std::string& name, const std::string& value, const std::string& file);
 
 std::uint64_t length(hid_t dataset);
+// Read as f64, an int64 dataset's missing_integer cells are NaN.
 void read_rows(hid_t dataset, Type type, std::uint64_t first, std::uint64_t count, void* out, const std::string& what);
 std::vector<std::string> read_string_rows(hid_t dataset, std::uint64_t first, std::uint64_t count, const std::string& what);
 std::vector<double> read_doubles(hid_t dataset, const std::string& what);  // any numeric type, converted

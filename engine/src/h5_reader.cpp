@@ -35,6 +35,19 @@ h5::Handle open_dataset(hid_t parent, const std::string& name, const std::string
     return h5::Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "opening " + what);
 }
 
+// ColumnInfo::type of a /runs dataset ("other" for a type sweep does not write).
+std::string type_name(hid_t dataset) {
+    h5::Handle type(H5Dget_type(dataset), H5Tclose, "dataset type");
+    const auto size = H5Tget_size(type.id());
+    switch (H5Tget_class(type.id())) {
+    case H5T_FLOAT: return "number";
+    case H5T_STRING: return "text";
+    case H5T_ENUM: return "boolean";
+    case H5T_INTEGER: return size == 1 ? "code" : H5Tget_sign(type.id()) == H5T_SGN_NONE ? "unsigned" : "integer";
+    default: return "other";
+    }
+}
+
 constexpr std::uintmax_t table_check_limit_bytes = 32u << 20;
 
 // The damage check's child reads a file the ways the commands do (errors are theirs to report).
@@ -127,7 +140,7 @@ ResultsSummary read_summary(const fs::path& path) {
     for (const auto& name : h5::member_names(o.runs.id(), path.string())) {
         h5::Handle d = open_dataset(o.runs.id(), name, path.string() + ": /runs/" + name);
         s.columns.push_back({name, h5::read_attr_string(d.id(), "units"), h5::read_attr_string(d.id(), "role"),
-                             h5::read_attr_string(d.id(), "description"), h5::is_string(d.id())});
+                             h5::read_attr_string(d.id(), "description"), h5::is_string(d.id()), type_name(d.id())});
         if (name == "status") count_statuses(d.id(), path.string() + ": /runs/status", s);
     }
     return s;

@@ -7,6 +7,7 @@
 
 #include <hdf5_hl.h>
 
+#include "columns.hpp"
 #include "sweep/output_path.hpp"
 #include "sweep/validate.hpp"
 
@@ -136,8 +137,8 @@ std::vector<Slab> slabs(const std::vector<hsize_t>& dims) {
 }
 
 // Chunks of whole trailing dimensions (about 16384 values), shuffled and deflated like /runs; NaN
-// where no run wrote (as the description says of failed runs).
-h5::Handle table_creation(const std::vector<hsize_t>& dims) {
+// (an integer output: h5::missing_integer) where no run wrote, as the description says.
+h5::Handle table_creation(const std::vector<hsize_t>& dims, bool integer) {
     const std::size_t n = dims.size();
     std::vector<hsize_t> chunk(dims);
     std::uint64_t elements = 1;
@@ -150,8 +151,47 @@ h5::Handle table_creation(const std::vector<hsize_t>& dims) {
     h5::check(H5Pset_shuffle(dcpl.id()), "table shuffle filter");
     h5::check(H5Pset_deflate(dcpl.id(), h5::deflate_level), "table deflate filter");
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    h5::check(H5Pset_fill_value(dcpl.id(), H5T_NATIVE_DOUBLE, &nan), "table fill value");
+    const std::int64_t missing = h5::missing_integer;
+    h5::check(integer ? H5Pset_fill_value(dcpl.id(), H5T_NATIVE_INT64, &missing) : H5Pset_fill_value(dcpl.id(), H5T_NATIVE_DOUBLE, &nan),
+              "table fill value");
     return dcpl;
+}
+
+struct Grid {
+    const std::vector<hsize_t>& dims;
+    const std::vector<Slab>& pieces;
+    const std::vector<h5::Handle>& scales;
+    std::string where;
+};
+
+// One output's /runs column as an N-D dataset, a slab at a time: an int64 column (an integer
+// output) as int64 with its missing_value, any other as double.
+void write_grid(hid_t group, hid_t runs, const OutputDecl& decl, const std::string& grid_name, const Grid& grid) {
+    const std::string& where = grid.where;
+    h5::Handle column(H5Dopen2(runs, decl.name.c_str(), H5P_DEFAULT), H5Dclose, where + ": opening /runs/" + decl.name);
+    const bool integer = columns::type_of(column.id()) == h5::Type::i64;
+    const auto type = integer ? h5::Type::i64 : h5::Type::f64;
+    const auto& dims = grid.dims;
+    h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "table space");
+    const h5::Handle dcpl = table_creation(dims, integer);
+    h5::Handle dataset(H5Dcreate2(group, grid_name.c_str(), h5::native(type), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
+                       H5Dclose, where + ": creating " + grid_name);
+    std::vector<std::uint64_t> data;  // 8-byte cells of either type
+    for (const auto& slab : grid.pieces) {
+        data.resize(slab.rows);
+        h5::read_rows(column.id(), type, slab.first_row, slab.rows, data.data(), where + ": reading /runs/" + decl.name);
+        h5::check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, slab.start.data(), nullptr, slab.count.data(), nullptr),
+                  where + ": selecting a slab of " + grid_name);
+        const hsize_t n[1] = {slab.rows};
+        h5::Handle memory(H5Screate_simple(1, n, nullptr), H5Sclose, "memory space");
+        h5::check(H5Dwrite(dataset.id(), h5::native(type), memory.id(), space.id(), H5P_DEFAULT, data.data()), where + ": writing");
+    }
+    h5::write_attr(dataset.id(), "units", decl.unit);
+    h5::write_attr(dataset.id(), "description", decl.description + (integer ? " (failed runs: missing_value)" : " (failed runs: NaN)"));
+    if (integer) h5::write_attr(dataset.id(), h5::missing_attr, h5::missing_integer);
+    for (unsigned d = 0; d < grid.scales.size(); ++d) {
+        h5::check(H5DSattach_scale(dataset.id(), grid.scales[d].id(), d), where + ": attaching a dimension scale");
+    }
 }
 
 }  // namespace
@@ -195,29 +235,8 @@ void write_tables(const h5::File& file, const Model& model, const RunPlan& plan,
     }
     const auto pieces = slabs(dims);
     h5::Handle runs = h5::open_group(file.id(), "runs", file.path());
-    std::vector<double> data;
-    const h5::Handle dcpl = table_creation(dims);
-    for (const auto& [decl_ptr, grid_name] : gridded) {
-        const OutputDecl& decl = *decl_ptr;
-        h5::Handle column(H5Dopen2(runs.id(), decl.name.c_str(), H5P_DEFAULT), H5Dclose, where + ": opening /runs/" + decl.name);
-        h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "table space");
-        h5::Handle dataset(H5Dcreate2(group.id(), grid_name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
-                           H5Dclose, where + ": creating " + grid_name);
-        for (const auto& slab : pieces) {
-            data.resize(slab.rows);
-            h5::read_rows(column.id(), h5::Type::f64, slab.first_row, slab.rows, data.data(), where + ": reading /runs/" + decl.name);
-            h5::check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, slab.start.data(), nullptr, slab.count.data(), nullptr),
-                      where + ": selecting a slab of " + grid_name);
-            const hsize_t n[1] = {slab.rows};
-            h5::Handle memory(H5Screate_simple(1, n, nullptr), H5Sclose, "memory space");
-            h5::check(H5Dwrite(dataset.id(), H5T_NATIVE_DOUBLE, memory.id(), space.id(), H5P_DEFAULT, data.data()), where + ": writing");
-        }
-        h5::write_attr(dataset.id(), "units", decl.unit);
-        h5::write_attr(dataset.id(), "description", decl.description + " (failed runs: NaN)");
-        for (unsigned d = 0; d < scales.size(); ++d) {
-            h5::check(H5DSattach_scale(dataset.id(), scales[d].id(), d), where + ": attaching a dimension scale");
-        }
-    }
+    const Grid grid{dims, pieces, scales, where};
+    for (const auto& [decl, grid_name] : gridded) write_grid(group.id(), runs.id(), *decl, grid_name, grid);
 }
 
 AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)), temp_(temporary_path(path_)) {}

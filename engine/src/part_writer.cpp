@@ -101,7 +101,14 @@ void write_column(hid_t runs, const columns::Spec& spec, const std::vector<RunRe
         break;
     }
     case columns::Source::case_label: h5::write_string_rows(dataset.id(), 0, columns::param_strings(spec, plan, ids), what); break;
-    case columns::Source::output: h5::write_rows(dataset.id(), spec.type, 0, n, outputs->data(), what); break;
+    case columns::Source::output:
+        if (spec.type == h5::Type::i64) {
+            const auto v = columns::integers_of(*outputs);
+            h5::write_rows(dataset.id(), spec.type, 0, n, v.data(), what);
+        } else {
+            h5::write_rows(dataset.id(), spec.type, 0, n, outputs->data(), what);
+        }
+        break;
     }
 }
 

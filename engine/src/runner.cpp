@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <thread>
 #include <utility>
@@ -69,6 +70,16 @@ unsigned resolve_threads(unsigned requested) {
 
 namespace {
 
+// The column name of one scalar: an indexed output's "{i}" replaced by its index.
+std::string scalar_name(const OutputDecl& decl, std::int32_t index) {
+    std::string name = decl.name;
+    if (index >= 0) {
+        const auto at = name.find("{i}");
+        if (at != std::string::npos) name.replace(at, 3, std::to_string(index));
+    }
+    return name;
+}
+
 // A NaN or an infinity is never a clean number, except a NaN in an output that declares what NaN
 // means there ("never in tension"). Names the first few offending outputs.
 void flag_non_finite(const Model& model, RunResult& result) {
@@ -80,17 +91,29 @@ void flag_non_finite(const Model& model, RunResult& result) {
         const OutputDecl& decl = outputs[s.output];
         if (std::isnan(s.value) && !decl.nan_means.empty()) continue;
         if (count++ < 3) {
-            std::string name = decl.name;
-            if (s.index >= 0) {
-                const auto at = name.find("{i}");
-                if (at != std::string::npos) name.replace(at, 3, std::to_string(s.index));
-            }
-            names += (names.empty() ? "" : ", ") + name + (std::isnan(s.value) ? " is NaN" : " is infinite");
+            names += (names.empty() ? "" : ", ") + scalar_name(decl, s.index) + (std::isnan(s.value) ? " is NaN" : " is infinite");
         }
     }
     if (count == 0) return;
     if (count > 3) names += " (and " + std::to_string(count - 3) + " more)";
     result.flag("non_finite_output", names + ": the model produced no usable number there");
+}
+
+// An integer output (OutputDecl::type) holds a whole number of int64's range or no value (a
+// non-finite one, which flag_non_finite flags): anything else is a defect of the model, and the run fails rather
+// than store a rounded number. Names the first offending output.
+void check_integers(const Model& model, RunResult& result) {
+    const auto& outputs = model.outputs();
+    for (const auto& s : result.scalars) {
+        if (s.output >= outputs.size() || outputs[s.output].type != ValueType::integer || !std::isfinite(s.value)) continue;
+        if (s.value == std::trunc(s.value) && s.value > -9.2e18 && s.value < 9.2e18) continue;
+        const std::string name = scalar_name(outputs[s.output], s.index);
+        char value[32];
+        std::snprintf(value, sizeof value, "%.17g", s.value);
+        result.fail(Outcome::error, "model " + std::string(model.name()) + " returned " + value + " for the integer output " + name +
+                                        ": not a whole number of the int64 range (a defect of the model; please report it)");
+        return;
+    }
 }
 
 // `budget` > 0: the deadline starts with the model's own clock, as wall_s does, so a timed-out run
@@ -120,6 +143,7 @@ RunRecord execute_run(const Model& model, const RunPlan& plan, std::uint64_t run
         record.result = {};
         record.result.fail(Outcome::error, "unknown exception");
     }
+    if (record.result.ok()) check_integers(model, record.result);
     if (record.result.ok() && !record.result.flagged()) flag_non_finite(model, record.result);  // a flag explains its NaNs
     record.status = !record.result.ok() ? RunStatus::failed : record.result.flagged() ? RunStatus::flagged : RunStatus::ok;
     if (!record.result.ok()) {

@@ -32,30 +32,6 @@ Outcome outcome_named(const std::string& name) {
     return Outcome::error;
 }
 
-// (output, index) of a stored column of model outputs, if it is one of this model's.
-std::optional<std::pair<std::uint32_t, std::int32_t>> output_of(const Model& model, const std::string& column) {
-    const auto& outputs = model.outputs();
-    for (std::uint32_t o = 0; o < outputs.size(); ++o) {
-        const auto& decl = outputs[o];
-        if (!decl.indexed) {
-            if (decl.name == column) return std::make_pair(o, -1);
-            continue;
-        }
-        const auto brace = decl.name.find("{i}");
-        const std::string prefix = brace == std::string::npos ? decl.name + "_" : decl.name.substr(0, brace);
-        const std::string suffix = brace == std::string::npos ? "" : decl.name.substr(brace + 3);
-        if (column.size() <= prefix.size() + suffix.size() || column.rfind(prefix, 0) != 0 ||
-            column.compare(column.size() - suffix.size(), suffix.size(), suffix) != 0) {
-            continue;
-        }
-        const std::string digits = column.substr(prefix.size(), column.size() - prefix.size() - suffix.size());
-        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-        const auto index = static_cast<std::int32_t>(std::stol(digits));
-        if (columns::output(model, o, index).name == column) return std::make_pair(o, index);
-    }
-    return std::nullopt;
-}
-
 }  // namespace
 
 std::vector<std::pair<std::uint64_t, std::uint64_t>> spans(const std::vector<std::uint64_t>& sorted_rows, std::uint64_t gap) {
@@ -120,7 +96,7 @@ void StoredRuns::open_columns(const Model& model, bool series) {
     for (const auto& name : h5::member_names(runs.id(), p)) {
         h5::Handle d = open_dataset(runs.id(), name, p + ": /runs/" + name);
         if (h5::read_attr_string(d.id(), "role") != "output") continue;
-        if (const auto which = output_of(model, name)) outputs_.push_back({std::move(d), which->first, which->second});
+        if (const auto which = columns::output_of(model, name)) outputs_.push_back({std::move(d), which->first, which->second});
     }
     if (series) {
         for (std::uint32_t s = 0; s < model.series().size(); ++s) {

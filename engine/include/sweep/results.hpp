@@ -95,6 +95,9 @@ struct ColumnInfo {
     std::string role;
     std::string description;
     bool is_string = false;
+    // As stored: "number" (float64), "integer" (int64; an output's missing cells hold
+    // `missing_value`), "unsigned" (point_hash), "boolean", "code" (status, int8) or "text".
+    std::string type;
 };
 
 struct ResultsSummary {

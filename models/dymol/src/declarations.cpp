@@ -167,14 +167,14 @@ Outputs build_outputs() {
         o.peak_time[w] = b.add({"peak_time_" + l + "_s", "s", "time of the peak load on wheel " + up});
         o.load_coefficient[w] = b.add({"load_coefficient_" + l, "1", "dynamic load coefficient of wheel " + up + ": peak / static load"});
         o.liftoff_steps[w] =
-            b.add({"liftoff_steps_" + l, "1", "steps on which wheel " + up + " left the pavement (total load clipped to 0)"});
+            b.add_integer({"liftoff_steps_" + l, "1", "steps on which wheel " + up + " left the pavement (total load clipped to 0)"});
     }
     o.maysmeter = b.add({"maysmeter_in", "in", "final Maysmeter reading XMAYSA"});
-    o.steps = b.add({"steps", "1", "time steps computed"});
-    o.output_steps = b.add({"output_steps", "1", "output steps (every output_every_steps)"});
-    o.max_passes = b.add({"max_passes", "1", "most Newmark passes in a step"});
+    o.steps = b.add_integer({"steps", "1", "time steps computed"});
+    o.output_steps = b.add_integer({"output_steps", "1", "output steps (every output_every_steps)"});
+    o.max_passes = b.add_integer({"max_passes", "1", "most Newmark passes in a step"});
     o.mean_passes = b.add({"mean_passes", "1", "mean Newmark passes per step"});
-    o.convergence_failures = b.add({"convergence_failures", "1", "steps that hit the pass cap without meeting CLOTOL"});
+    o.convergence_failures = b.add_integer({"convergence_failures", "1", "steps that hit the pass cap without meeting CLOTOL"});
     o.time_step = b.add({"time_step_s", "s", "time step H = spacing / speed"});
     o.decls = b.take();
     return o;

@@ -115,24 +115,24 @@ Outputs build_outputs() {
                false, "clrmin"});
     o.foomax = b.add({"foomax_lb", "lb", "FOOMAX: largest summed tractive force FSUM over the positions", false, "foomax"});
     o.foo = b.add({"foo_lb", "lb", "FOO: mean FSUM, negative (braking) values weighted by RAF", false, "foo"});
-    o.flag = b.add(
+    o.flag = b.add_integer(
         {"flag", "1", "0 normal, 1 flat ground (180 deg), 2 angle + grade beyond vertical (no physics), 3 solver failure", false, ""});
     o.hovals = b.add({"hovals_in", "in", "HOVALS: obstacle height or depth (positive)", false, ""});
     o.avals = b.add({"avals_rad", "rad", "AVALS: approach angle OBAA in radians", false, ""});
     o.wvals = b.add({"wvals_in", "in", "WVALS: obstacle width", false, ""});
-    o.clrmin_location = b.add(
+    o.clrmin_location = b.add_integer(
         {"clrmin_location", "1",
          "IDXCLR: where CLRMIN occurs: N obstacle point N, 10000N unit-1 bottom point N, 100N unit-2 point N, 1111 hitch", false, ""});
-    o.clrmin_position = b.add({"clrmin_position", "1", "LOCATC: position number (1-based) of CLRMIN", false, ""});
-    o.foomax_position = b.add({"foomax_position", "1", "LOCATF: position number (1-based) of FOOMAX", false, ""});
-    o.positions = b.add({"positions", "1", "ILOC: number of evaluated positions", false, ""});
+    o.clrmin_position = b.add_integer({"clrmin_position", "1", "LOCATC: position number (1-based) of CLRMIN", false, ""});
+    o.foomax_position = b.add_integer({"foomax_position", "1", "LOCATF: position number (1-based) of FOOMAX", false, ""});
+    o.positions = b.add_integer({"positions", "1", "ILOC: number of evaluated positions", false, ""});
     o.step = b.add({"step_in", "in", "STEP: CG advance per position", false, ""});
     o.max_forces_ssq =
         b.add({"max_forces_ssq", "lb^2",
                "largest FORCES residual sum of squares over the positions (lb^2 and (lb in)^2 mixed, as in OBS78B)", false, ""});
     o.last_forces_ssq = b.add({"last_forces_ssq", "lb^2",
                                "FORCES residual sum of squares at the last position (the listing's EQSOL CANNOT SOLVE test)", false, ""});
-    o.forces_failed = b.add({"forces_failed_positions", "1", "positions whose FORCES residual sum of squares exceeds 100", false, ""});
+    o.forces_failed = b.add_integer({"forces_failed_positions", "1", "positions whose FORCES residual sum of squares exceeds 100", false, ""});
     o.max_moveb_ssq = b.add({"max_moveb_ssq_in2", "in^2", "largest MOVEB residual sum of squares (SSQM) over the positions", false, ""});
     o.weight = b.add({"vehicle_weight_lb", "lb", "loaded weight of all units", false, ""});
     o.decls = b.take();

@@ -85,7 +85,7 @@ Outputs build_outputs() {
     o.coupler_draft_time =
         b.add({"coupler_{i}_peak_draft_time_s", "s", "time of the peak draft force (NaN: never in tension)", true, "", "never in tension"});
     o.coupler_disengaged =
-        b.add({"coupler_{i}_disengaged", "1", "ICD(i): 1 if the coupler offset exceeded the coupler height (override)", true, ""});
+        b.add_integer({"coupler_{i}_disengaged", "1", "ICD(i): 1 if the coupler offset exceeded the coupler height (override)", true, ""});
     o.coupler_disengagement_time =
         b.add({"coupler_{i}_disengagement_time_s", "s", "time ICD(i) was raised (NaN: never)", true, "", "never disengaged"});
     o.car_peak_front_truck = b.add({"car_{i}_peak_front_truck_force_kips", "kips", "largest front truck vertical force FT(i)", true, ""});
@@ -105,10 +105,10 @@ Outputs build_outputs() {
                                            "no lading degree of freedom"});
     o.car_final_velocity =
         b.add({"car_{i}_final_velocity_in_per_s", "in/s", "body velocity dx/dt at t_end_s (negative = toward -x)", true, ""});
-    o.derivative_calls = b.add({"derivative_calls", "1", "FCT calls made by RKGS"});
-    o.step_halvings = b.add({"step_halvings", "1", "halvings forced by the RKGS error test (beyond the one per step doubling)"});
-    o.max_ihlf = b.add({"max_ihlf", "1", "largest IHLF (bisections of the initial increment) reached"});
-    o.accepted_steps = b.add({"accepted_steps", "1", "accepted RKGS double steps"});
+    o.derivative_calls = b.add_integer({"derivative_calls", "1", "FCT calls made by RKGS"});
+    o.step_halvings = b.add_integer({"step_halvings", "1", "halvings forced by the RKGS error test (beyond the one per step doubling)"});
+    o.max_ihlf = b.add_integer({"max_ihlf", "1", "largest IHLF (bisections of the initial increment) reached"});
+    o.accepted_steps = b.add_integer({"accepted_steps", "1", "accepted RKGS double steps"});
     o.decls = b.take();
     return o;
 }

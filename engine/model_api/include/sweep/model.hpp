@@ -56,7 +56,10 @@ struct ParameterDecl {
 
 // One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per
 // index (1-based, as in the reports), e.g. "coupler_{i}_peak_buff_force_kips" for every coupler:
-// the number of couplers may differ from run to run; runs without index i store NaN there.
+// the number of couplers may differ from run to run; runs without index i store no value there.
+// `type` is number (a double; no value: NaN) or integer (a count, a code, a position: an int64
+// column whose cells without a value hold its `missing_value` attribute, INT64_MIN). The model
+// still sets a double; an integer output's value must be a whole number (else the run fails).
 struct OutputDecl {
     std::string name;
     std::string unit;
@@ -68,6 +71,7 @@ struct OutputDecl {
     // Non-empty: NaN is a legitimate value of this output and means this (e.g. "never in tension").
     // Any other non-finite scalar makes the run flagged.
     std::string nan_means;
+    ValueType type = ValueType::number;  // number or integer (OutputBuilder::add_integer)
 };
 
 // One optional history, stored ragged per run (opt-in with "outputs": {"series": true}).

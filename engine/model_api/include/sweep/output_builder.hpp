@@ -7,6 +7,7 @@
 //       OutputBuilder b;
 //       Outputs o;
 //       o.peak = b.add({"peak_m", "m", "largest |x|"});
+//       o.steps = b.add_integer({"steps", "1", "time steps computed"});  // an int64 column
 //       o.decls = b.take();
 //       return o;
 //   }
@@ -36,7 +37,14 @@ private:
     std::vector<Decl> decls_;
 };
 
-using OutputBuilder = DeclarationBuilder<OutputDecl>;
+class OutputBuilder : public DeclarationBuilder<OutputDecl> {
+public:
+    // An output whose values are whole numbers (counts, codes, positions): stored as int64.
+    std::uint32_t add_integer(OutputDecl decl) {
+        decl.type = ValueType::integer;
+        return add(std::move(decl));
+    }
+};
 using SeriesBuilder = DeclarationBuilder<SeriesDecl>;
 
 // What `build` returns, built on the first call (a thread-safe static) and kept: the accessor of a
