@@ -34,7 +34,7 @@ add_library(sweep_engine STATIC
   src/csv_export.cpp src/column_order.cpp src/row_filter.cpp src/decimal_grid.cpp
   src/study_io.cpp src/sampling.cpp src/design.cpp src/design_json.cpp src/sobol_indices.cpp src/morris_effects.cpp
   src/runs_reader.cpp src/analysis.cpp src/analysis_writer.cpp src/summary.cpp src/runner.cpp src/provenance.cpp
-  src/identity.cpp src/output_lock.cpp src/output_path.cpp src/study_run.cpp
+  src/identity.cpp src/file_anchor.cpp src/output_lock.cpp src/output_path.cpp src/study_run.cpp
   src/run_inputs.cpp src/stored_runs.cpp src/reuse.cpp src/overrides.cpp src/compare.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_dependencies(sweep_engine sweep_build_info)

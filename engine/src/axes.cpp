@@ -98,6 +98,7 @@ json RunPlan::input(std::uint64_t run_id) const {
     json in = base_;
     const auto idx = indices(run_id);
     for (std::size_t a = 0; a < axes_.size(); ++a) axes_[a].apply(idx[a], in);
+    if (finish_) finish_(in);
     return in;
 }
 
@@ -105,6 +106,7 @@ void RunPlan::fill_input(std::uint64_t run_id, json& work) const {
     if (!leaves_disjoint_ || work.is_null()) work = base_;
     try {
         for (std::size_t a = 0; a < axes_.size(); ++a) axes_[a].apply(index(run_id, a), work);
+        if (finish_) finish_(work);
     } catch (...) {
         work = nullptr;  // half rewritten: the next call starts from the base
         throw;

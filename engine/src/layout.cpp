@@ -8,6 +8,7 @@
 #include <hdf5_hl.h>
 
 #include "columns.hpp"
+#include "file_anchor.hpp"
 #include "sweep/output_path.hpp"
 #include "sweep/validate.hpp"
 
@@ -63,6 +64,8 @@ h5::Handle write_header(const h5::File& file, const Study& study, const Model& m
         h5::write_attr(group.id(), "model_version", std::string(model.version()));
         h5::write_attr(group.id(), "run_count", static_cast<std::int64_t>(plan.run_count()));
         h5::write_attr(group.id(), "file", study.file.string());
+        // what relative input-file names were taken from (file_anchor.hpp): a merge anchors them alike
+        h5::write_attr(group.id(), "folder", file_anchor::folder_of(study.file).string());
     }
     {
         h5::Handle group = h5::create_group(root, "provenance", file.path());

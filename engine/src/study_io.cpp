@@ -18,7 +18,14 @@ Study study_from_results(const std::filesystem::path& results_file) {
         return strings.empty() ? std::string() : strings.front();
     };
     const std::string original = h5::read_attr_string(group.id(), "file");
-    Study study = parse_study(text("json"), original.empty() ? results_file : std::filesystem::path(original));
+    // Where the runs took relative input-file names from (file_anchor.hpp): the study file's folder
+    // then, whatever the working directory now. A file of an older sweep has no "folder": its runs
+    // took them from the working directory, as they are taken again.
+    const std::string folder = h5::read_attr_string(group.id(), "folder");
+    std::filesystem::path study_file = original.empty() ? results_file : std::filesystem::path(original);
+    if (!folder.empty()) study_file = std::filesystem::path(folder) / study_file.filename();
+    else if (!original.empty()) study_file = std::filesystem::current_path() / study_file.filename();
+    Study study = parse_study(text("json"), study_file);
     study.source_text = text("source");
     const auto sha = h5::read_attr_string(group.id(), "sha256");
     if (sha != study.sha256) throw OutputError(p + ": /study/json does not match its sha256 attribute (damaged file?)");

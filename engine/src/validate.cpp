@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "file_anchor.hpp"
 #include "mistakes.hpp"
 #include "parallel_check.hpp"
 #include "sweep/error.hpp"
@@ -18,6 +19,7 @@
 
 
 namespace sweep {
+namespace fs = std::filesystem;
 namespace {
 
 std::string number_text(double v) { return format_number(v); }
@@ -280,11 +282,38 @@ void assign_checked(const Axis& axis, std::size_t k, json& input) {
     }
 }
 
+// How the checks see input files: anchored onto the study's folder as the runs will (file_anchor.hpp),
+// and, with `exist`, each one there.
+struct InputFiles {
+    std::filesystem::path folder;
+    std::function<void(json&)> anchor;  // empty: the model reads no file
+    bool exist = false;
+};
+
+void files_exist(const Model& model, const json& input, const InputFiles& files) {
+    for (const auto& f : file_anchor::named_files(model, input, files.folder)) {
+        std::error_code ec;
+        if (fs::exists(f.resolved, ec)) continue;
+        const bool anchored = !fs::path(f.given).is_absolute();
+        throw InputError(f.pointer, "no file \"" + f.given + "\"" +
+                                        (anchored ? " (relative names are taken from the study file's folder: looked for \"" +
+                                                        f.resolved.string() + "\")"
+                                                  : std::string()));
+    }
+}
+
 // model.check(input), its errors rebased onto the study: onto `axis` value k, else (run 0) onto the
 // axis or the base that set the value.
-void model_check(const Study& study, const Model& model, const json& input, const Axis* axis, std::size_t k) {
+void model_check(const Study& study, const Model& model, const json& input, const Axis* axis, std::size_t k, const InputFiles& files) {
     try {
-        model.check(input);
+        if (files.anchor) {
+            if (files.exist) files_exist(model, input, files);
+            json anchored = input;
+            files.anchor(anchored);
+            model.check(anchored);
+        } else {
+            model.check(input);
+        }
     } catch (const InputError& e) {
         if (axis) throw InputError(rebase(e.pointer(), axis, k), e.message());
         for (const auto& any_axis : study.axes) {  // run 0: every axis sits at its first value
@@ -299,7 +328,9 @@ void model_check(const Study& study, const Model& model, const json& input, cons
 void check_with_model(const Study& study, const Model& model, const RunPlan& plan, const ValidateOptions& options) {
     json first = study.base;
     for (const auto& axis : study.axes) assign_checked(axis, 0, first);
-    model_check(study, model, first, nullptr, 0);
+    const auto folder = file_anchor::folder_of(study.file);
+    const InputFiles files{folder, file_anchor::anchor(model, folder), options.check_input_files};
+    model_check(study, model, first, nullptr, 0, files);
     const auto first_indices = plan.indices(0);
     const unsigned threads = resolve_threads(options.threads);
     for (std::size_t a = 0; a < study.axes.size(); ++a) {
@@ -316,7 +347,7 @@ void check_with_model(const Study& study, const Model& model, const RunPlan& pla
                     for (std::size_t b = 0; b < study.axes.size(); ++b)
                         assign_checked(study.axes[b], b == a ? k : first_indices[b], input);
                 }
-                model_check(study, model, input, &axis, k);
+                model_check(study, model, input, &axis, k, files);
             }
         });
     }
@@ -328,6 +359,7 @@ RunPlan validate_study(const Study& study, const Model& model, const ValidateOpt
     const Declarations decls(model);
     try {
         RunPlan plan(study.base, study.axes);
+        plan.set_input_finish(file_anchor::anchor(model, file_anchor::folder_of(study.file)));  // as check_with_model
         check_limits(study, model, plan, options);
         UsualRangeNotes notes;
         Mistakes mistakes;

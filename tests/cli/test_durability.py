@@ -291,7 +291,8 @@ class ResumeChecksTheRunIdentity(TempDirTest):
 
 @unittest.skipUnless(has_model("dymol"), "this build has no dymol model (the TSan build has only the test model)")
 class InputFilesAreInTheIdentity(TempDirTest):
-    """DYMOL's measured profile (profile.measured.file), named relative to the working directory."""
+    """DYMOL's measured profile (profile.measured.file), named relative to the study file; the
+    identity records the path it was read from."""
 
     def setUp(self):
         super().setUp()
@@ -312,6 +313,10 @@ class InputFilesAreInTheIdentity(TempDirTest):
             data = f.read()
         return f"{len(data)} bytes, sha256 {hashlib.sha256(data).hexdigest()[:16]}"
 
+    def read_path(self):
+        """Where the runs read the profile: beside the study file, named absolute."""
+        return os.path.realpath(self.path("profiles/road.csv"))
+
     def edit_profile(self):
         with open(self.path("profiles/road.csv"), "a") as f:
             f.write("# edited after the first run\n")
@@ -331,7 +336,8 @@ class InputFilesAreInTheIdentity(TempDirTest):
         for name in ("other.csv", "road.csv"):
             with open(self.path("profiles/" + name), "rb") as f:
                 data = f.read()
-            expected.append({"path": "profiles/" + name, "size": len(data), "sha256": hashlib.sha256(data).hexdigest()})
+            expected.append({"path": os.path.realpath(self.path("profiles/" + name)), "size": len(data),
+                             "sha256": hashlib.sha256(data).hexdigest()})
         self.assertEqual(recorded, expected)
 
     def test_a_changed_profile_blocks_resuming_a_complete_file(self):
@@ -340,7 +346,7 @@ class InputFilesAreInTheIdentity(TempDirTest):
         then = self.described("profiles/road.csv")
         self.edit_profile()
         r = self.sweep(["run", "d.json", "-o", "d.h5", "--resume"], check=2)
-        self.assertEqual(r.stderr, f"sweep: profiles/road.csv: the input file changed since d.h5 was written (then {then}; now "
+        self.assertEqual(r.stderr, f"sweep: {self.read_path()}: the input file changed since d.h5 was written (then {then}; now "
                                    f"{self.described('profiles/road.csv')}); cannot resume: rerun with --force to start over\n")
 
     def test_a_changed_profile_blocks_resuming_a_journal(self):
@@ -355,7 +361,7 @@ class InputFilesAreInTheIdentity(TempDirTest):
         shutil.copy(self.path("profiles/road.csv"), self.path("kept.csv"))
         self.edit_profile()
         r = self.sweep(["run", "d.json", "-o", "d.h5", "--resume"], check=2)
-        self.assertEqual(r.stderr, f"sweep: profiles/road.csv: the input file changed since the interrupted run (then {then}; now "
+        self.assertEqual(r.stderr, f"sweep: {self.read_path()}: the input file changed since the interrupted run (then {then}; now "
                                    f"{self.described('profiles/road.csv')}); cannot resume: rerun with --force to start over\n")
         shutil.copy(self.path("kept.csv"), self.path("profiles/road.csv"))  # the profile as it was: resumable again
         self.sweep(["run", "d.json", "-o", "d.h5", "-q", "--resume"], check=0)
@@ -367,7 +373,7 @@ class InputFilesAreInTheIdentity(TempDirTest):
         self.edit_profile()
         self.sweep(["run", "d.json", "-o", "p1.h5", "--shard", "1/2", "-q"], check=0)
         r = self.sweep(["merge", "m.h5", "p0.h5", "p1.h5"], check=2)
-        self.assertEqual(r.stderr, f"sweep: profiles/road.csv: the runs of p0.h5 read this input file as {then}, those of p1.h5 as "
+        self.assertEqual(r.stderr, f"sweep: {self.read_path()}: the runs of p0.h5 read this input file as {then}, those of p1.h5 as "
                                    f"{self.described('profiles/road.csv')}; cannot merge runs of different inputs\n")
         self.assertFalse(os.path.exists(self.path("m.h5")))
 

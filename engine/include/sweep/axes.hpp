@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -90,8 +91,13 @@ public:
     // identifies the run's point independently of the run_id.
     json point(std::uint64_t run_id) const;
     std::uint64_t point_hash(std::uint64_t run_id) const;
+    // Applied to every input input() and fill_input() make, last: the engine anchors relative
+    // input-file names onto the study's folder (file_anchor.cpp). It must give the same result
+    // whatever `work` held before (fill_input rewrites in place).
+    void set_input_finish(std::function<void(json&)> finish) { finish_ = std::move(finish); }
 
 private:
+    std::function<void(json&)> finish_;
     json base_;
     std::vector<Axis> axes_;
     std::vector<std::uint64_t> strides_;

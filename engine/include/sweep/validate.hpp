@@ -26,6 +26,9 @@ struct ValidateOptions {
     // Receives one warning per parameter with a value outside the range its report was written for,
     // in the order found. Null: not collected.
     std::vector<ValidationWarning>* warnings = nullptr;
+    // Every input file the checked inputs name exists (file_anchor.hpp: relative to the study's
+    // folder). Off for studies read back from results: their files need not be at hand any more.
+    bool check_input_files = false;
 };
 
 // Resolves the model, checks every swept path, value type and range, the base input and the

@@ -73,7 +73,9 @@ TEST(DymolConfigs, EveryRunOfEveryExampleStudyRuns) {
     const auto studies = dymol_studies();
     ASSERT_GE(studies.size(), 3u);
     const fs::path cwd = fs::current_path();
-    fs::current_path(SWEEP_SOURCE_DIR);  // relative profile paths are relative to the working directory
+    // Relative profile paths are relative to the study file's folder: the engine anchors them there
+    // (file_anchor); this test hands the model the inputs itself, from that folder.
+    fs::current_path(fs::path(SWEEP_SOURCE_DIR) / "configs");
     for (const auto& file : studies) {
         json study = load(file);
         EXPECT_EQ(study.at("model"), "dymol") << file;
