@@ -77,8 +77,9 @@ ColumnSchema& schema_column(hid_t dataset, const std::string& name, const std::s
                                                                  spec->second.source == columns::Source::case_index ||
                                                                  spec->second.source == columns::Source::case_label);
         const auto role = h5::read_attr_string(dataset, "role");
-        ColumnSchema column{name, wanted_type(type, name, role, context.model), h5::read_attr_string(dataset, "units"), role,
-                            h5::read_attr_string(dataset, "description"), columns.size(), from_plan};
+        ColumnSchema column{name,     wanted_type(type, name, role, context.model), h5::read_attr_string(dataset, "units"),
+                            role,     h5::read_attr_string(dataset, "description"), columns.size(),
+                            from_plan};
         it = columns.emplace(name, std::move(column)).first;
         if (name == "run_id") scan.schema.run_id = it->second.index;
         if (name == "status") scan.schema.status = it->second.index;
@@ -135,7 +136,8 @@ void spool_runs(const h5::File& file, Part& part, const ScanContext& context, Sc
         if (h5::length(d.id()) != part.rows) throw InputError("", p + ": /runs/run_id and /runs/" + name + " differ in length");
         if (part.column_at.size() < scan.schema.columns.size()) part.column_at.resize(scan.schema.columns.size(), absent);
         if (column.from_plan) continue;
-        part.column_at[column.index] = spool_dataset(d.id(), columns::type_of(d.id()), column.type, part.rows, context.spool, p + ": /runs/" + name);
+        part.column_at[column.index] =
+            spool_dataset(d.id(), columns::type_of(d.id()), column.type, part.rows, context.spool, p + ": /runs/" + name);
     }
     h5::Handle status = open_dataset(runs.id(), "status", p + ": /runs/status");
     cover(ids.id(), status.id(), part, context.selection, scan);
@@ -156,7 +158,8 @@ void spool_series(const h5::File& file, Part& part, const ScanContext& context) 
         std::uint64_t last = 0;
         h5::read_rows(offsets.id(), h5::Type::u64, part.rows, 1, &last, p + ": /" + name + "/offsets");
         if (last != h5::length(values.id())) throw InputError("", p + ": /" + name + "/offsets does not end at the length of its values");
-        part.offsets_at[k] = spool_dataset(offsets.id(), h5::Type::u64, h5::Type::u64, part.rows + 1, context.spool, p + ": /" + name + "/offsets");
+        part.offsets_at[k] =
+            spool_dataset(offsets.id(), h5::Type::u64, h5::Type::u64, part.rows + 1, context.spool, p + ": /" + name + "/offsets");
         part.values_at[k] = spool_dataset(values.id(), h5::Type::f64, h5::Type::f64, last, context.spool, p + ": /" + name + "/values");
     }
 }

@@ -101,7 +101,8 @@ std::vector<Named> named_files(const Model& model, const json& input, const fs::
             const std::string& key = p.tokens.back();
             const std::string given = object[key].get<std::string>();
             const fs::path name = given;
-            out.push_back({pointer + "/" + escaped(key), given, name.is_absolute() ? name : (base_of(object, p, folder) / name).lexically_normal()});
+            out.push_back(
+                {pointer + "/" + escaped(key), given, name.is_absolute() ? name : (base_of(object, p, folder) / name).lexically_normal()});
         });
     }
     return out;

@@ -177,8 +177,8 @@ void write_grid(hid_t group, hid_t runs, const OutputDecl& decl, const std::stri
     const auto& dims = grid.dims;
     h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose, "table space");
     const h5::Handle dcpl = table_creation(dims, integer);
-    h5::Handle dataset(H5Dcreate2(group, grid_name.c_str(), h5::native(type), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
-                       H5Dclose, where + ": creating " + grid_name);
+    h5::Handle dataset(H5Dcreate2(group, grid_name.c_str(), h5::native(type), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose,
+                       where + ": creating " + grid_name);
     std::vector<std::uint64_t> data;  // 8-byte cells of either type
     for (const auto& slab : grid.pieces) {
         data.resize(slab.rows);

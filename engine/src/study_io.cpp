@@ -23,8 +23,10 @@ Study study_from_results(const std::filesystem::path& results_file) {
     // took them from the working directory, as they are taken again.
     const std::string folder = h5::read_attr_string(group.id(), "folder");
     std::filesystem::path study_file = original.empty() ? results_file : std::filesystem::path(original);
-    if (!folder.empty()) study_file = std::filesystem::path(folder) / study_file.filename();
-    else if (!original.empty()) study_file = std::filesystem::current_path() / study_file.filename();
+    if (!folder.empty())
+        study_file = std::filesystem::path(folder) / study_file.filename();
+    else if (!original.empty())
+        study_file = std::filesystem::current_path() / study_file.filename();
     Study study = parse_study(text("json"), study_file);
     study.source_text = text("source");
     const auto sha = h5::read_attr_string(group.id(), "sha256");

@@ -118,10 +118,10 @@ void profile_parameters(std::vector<ParameterDecl>& p) {
     p.push_back(string("profile.measured.file")
                     .input_file("base_dir")
                     .doc("CSV (distance_in,right_in,left_in) or HDF5 (/right_in, /left_in, attribute spacing_in); relative "
-                         "paths are taken from profile.measured.base_dir, else from the working directory"));
+                         "paths are taken from the study file's folder (profile.measured.base_dir, relative to it, when given)"));
     p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
     p.push_back(number("profile.measured.scale", "1").by_default(1.0).doc("multiplies the measured heights (XFAKE(8))"));
-    p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from"));
+    p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from (relative: to the study's folder)"));
 }
 
 // Speed, time limit, output rate and the Newmark iteration controls.

@@ -132,7 +132,8 @@ Outputs build_outputs() {
                "largest FORCES residual sum of squares over the positions (lb^2 and (lb in)^2 mixed, as in OBS78B)", false, ""});
     o.last_forces_ssq = b.add({"last_forces_ssq", "lb^2",
                                "FORCES residual sum of squares at the last position (the listing's EQSOL CANNOT SOLVE test)", false, ""});
-    o.forces_failed = b.add_integer({"forces_failed_positions", "1", "positions whose FORCES residual sum of squares exceeds 100", false, ""});
+    o.forces_failed =
+        b.add_integer({"forces_failed_positions", "1", "positions whose FORCES residual sum of squares exceeds 100", false, ""});
     o.max_moveb_ssq = b.add({"max_moveb_ssq_in2", "in^2", "largest MOVEB residual sum of squares (SSQM) over the positions", false, ""});
     o.weight = b.add({"vehicle_weight_lb", "lb", "loaded weight of all units", false, ""});
     o.decls = b.take();
