@@ -313,8 +313,7 @@ StudyRunOutcome run_study_file(const StudyRunRequest& request, const Registry& r
     outcome.study_name = study.name;
     outcome.load_s = seconds_since(started);
     std::vector<ValidationWarning> warnings;
-    const RunPlan plan = validate_study(
-        study, *model, {.force = request.force, .threads = request.threads, .warnings = &warnings, .check_input_files = true});
+    const RunPlan plan = validate_study(study, *model, {.force = request.force, .threads = request.threads, .warnings = &warnings});
     if (hooks.on_warnings) hooks.on_warnings(warnings);
     outcome.validate_s = seconds_since(started) - outcome.load_s;
     const StudyContext context{study, *model, plan, parse_shard(request.shard, plan.run_count())};

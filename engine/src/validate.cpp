@@ -294,10 +294,14 @@ void files_exist(const Model& model, const json& input, const InputFiles& files)
     for (const auto& f : file_anchor::named_files(model, input, files.folder)) {
         std::error_code ec;
         if (fs::exists(f.resolved, ec)) continue;
+        // the path looked for, below the working directory as it names it, else absolute
+        fs::path shown = f.resolved;
+        const auto below = f.resolved.lexically_relative(fs::current_path(ec));
+        if (!ec && !below.empty() && *below.begin() != "..") shown = below;
         const bool anchored = !fs::path(f.given).is_absolute();
         throw InputError(f.pointer, "no file \"" + f.given + "\"" +
                                         (anchored ? " (relative names are taken from the study file's folder: looked for \"" +
-                                                        f.resolved.string() + "\")"
+                                                        shown.string() + "\")"
                                                   : std::string()));
     }
 }

@@ -47,12 +47,22 @@ class TempDirTest(unittest.TestCase):
 
 
 def read_runs(path):
-    """(status list, {run_id: (outcome, message)}, {output column: values}) of a results file."""
+    """(status list, {run_id: (outcome, message)}, {output column: values as numbers}) of a results file."""
     with h5py.File(path, "r") as f:
         status = [int(s) for s in f["runs/status"][()]]
         failures = {}
         if "failures/run_id" in f:
             for i, o, m in zip(f["failures/run_id"][()], f["failures/outcome"][()], f["failures/message"][()]):
                 failures[int(i)] = (o.decode(), m.decode())
-        outputs = {name: d[()] for name, d in f["runs"].items() if d.attrs.get("role", b"") in ("output", b"output")}
+        outputs = {name: numbers(d) for name, d in f["runs"].items() if d.attrs.get("role", b"") in ("output", b"output")}
     return status, failures, outputs
+
+
+def numbers(dataset):
+    """A /runs column as floats: an integer output's missing_value cells (no value) as NaN."""
+    values = dataset[()]
+    if "missing_value" not in dataset.attrs:
+        return values
+    out = values.astype("float64")
+    out[values == dataset.attrs["missing_value"]] = float("nan")
+    return out

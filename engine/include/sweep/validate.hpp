@@ -27,8 +27,9 @@ struct ValidateOptions {
     // in the order found. Null: not collected.
     std::vector<ValidationWarning>* warnings = nullptr;
     // Every input file the checked inputs name exists (file_anchor.hpp: relative to the study's
-    // folder). Off for studies read back from results: their files need not be at hand any more.
-    bool check_input_files = false;
+    // folder), reported with the name given and the path looked for (the model's check() may read
+    // the file too: this message comes first).
+    bool check_input_files = true;
 };
 
 // Resolves the model, checks every swept path, value type and range, the base input and the
