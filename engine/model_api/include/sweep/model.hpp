@@ -47,9 +47,11 @@ struct ParameterDecl {
     std::optional<double> usual_maximum;
     std::string usual_hint;
     // A string naming a file the run reads: the engine hashes every such file of a study into its
-    // identity (a resume or merge refuses when one changed). Relative names are taken from the
-    // sibling key `file_base_dir` of the same object when the input has it, else from the working
-    // directory, as the model opens them.
+    // identity (a resume or merge refuses when one changed). Relative names are relative to the
+    // study file's folder, as a $ref is: the engine sets the sibling key `file_base_dir` of the same
+    // object in each run's input to that folder (a relative one given: to it below that folder), or
+    // without such a key rewrites a relative name itself; the model opens the file as its input
+    // says (a relative name from `file_base_dir` when present).
     bool is_file = false;
     std::string file_base_dir;
 };
