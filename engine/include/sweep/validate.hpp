@@ -26,6 +26,10 @@ struct ValidateOptions {
     // Receives one warning per parameter with a value outside the range its report was written for,
     // in the order found. Null: not collected.
     std::vector<ValidationWarning>* warnings = nullptr;
+    // Every input file the checked inputs name exists (file_anchor.hpp: relative to the study's
+    // folder), reported with the name given and the path looked for (the model's check() may read
+    // the file too: this message comes first).
+    bool check_input_files = true;
 };
 
 // Resolves the model, checks every swept path, value type and range, the base input and the

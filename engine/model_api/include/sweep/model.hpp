@@ -47,16 +47,21 @@ struct ParameterDecl {
     std::optional<double> usual_maximum;
     std::string usual_hint;
     // A string naming a file the run reads: the engine hashes every such file of a study into its
-    // identity (a resume or merge refuses when one changed). Relative names are taken from the
-    // sibling key `file_base_dir` of the same object when the input has it, else from the working
-    // directory, as the model opens them.
+    // identity (a resume or merge refuses when one changed). Relative names are relative to the
+    // study file's folder, as a $ref is: the engine sets the sibling key `file_base_dir` of the same
+    // object in each run's input to that folder (a relative one given: to it below that folder), or
+    // without such a key rewrites a relative name itself; the model opens the file as its input
+    // says (a relative name from `file_base_dir` when present).
     bool is_file = false;
     std::string file_base_dir;
 };
 
 // One scalar output column. With `indexed`, the name holds "{i}" and the model emits one column per
 // index (1-based, as in the reports), e.g. "coupler_{i}_peak_buff_force_kips" for every coupler:
-// the number of couplers may differ from run to run; runs without index i store NaN there.
+// the number of couplers may differ from run to run; runs without index i store no value there.
+// `type` is number (a double; no value: NaN) or integer (a count, a code, a position: an int64
+// column whose cells without a value hold its `missing_value` attribute, INT64_MIN). The model
+// still sets a double; an integer output's value must be a whole number (else the run fails).
 struct OutputDecl {
     std::string name;
     std::string unit;
@@ -68,6 +73,7 @@ struct OutputDecl {
     // Non-empty: NaN is a legitimate value of this output and means this (e.g. "never in tension").
     // Any other non-finite scalar makes the run flagged.
     std::string nan_means;
+    ValueType type = ValueType::number;  // number or integer (OutputBuilder::add_integer)
 };
 
 // One optional history, stored ragged per run (opt-in with "outputs": {"series": true}).
