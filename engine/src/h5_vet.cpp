@@ -19,6 +19,7 @@
 #include <cerrno>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 #include <tuple>
@@ -203,6 +204,44 @@ std::set<Version> checked;
 
 Version version_of(const struct stat& st) { return {st.st_dev, st.st_ino, st.st_size, st.st_mtim.tv_sec, st.st_mtim.tv_nsec}; }
 
+// One forked child reading files[first, first + count) of a check in turn, reporting each.
+struct Reader {
+    pid_t child = -1;
+    int report = -1;
+    std::size_t first = 0, count = 0;
+    std::size_t done = 0;  // files it has read
+    Verdict verdict = Verdict::read;
+};
+
+std::optional<Reader> start_reader(const std::vector<std::string>& files, std::size_t first) {
+    int report[2];
+    if (::pipe2(report, O_CLOEXEC) != 0) return std::nullopt;
+    const pid_t child = ::fork();
+    if (child < 0) {
+        ::close(report[0]);
+        ::close(report[1]);
+        return std::nullopt;
+    }
+    if (child == 0) {
+        ::close(report[0]);
+        read_all_and_exit(files, report[1]);
+    }
+    ::close(report[1]);
+    return Reader{child, report[0], first, files.size()};
+}
+
+// Collects the child's reports (each file within its timeout), then reaps it.
+void wait_for(Reader& reader, const std::vector<double>& timeouts) {
+    while (reader.done < reader.count &&
+           (reader.verdict = next_report(reader.report, std::chrono::duration<double>(timeouts[reader.first + reader.done]))) == Verdict::read) {
+        ++reader.done;
+    }
+    ::close(reader.report);
+    if (reader.verdict == Verdict::hung) ::kill(reader.child, SIGKILL);
+    int status = 0;
+    while (::waitpid(reader.child, &status, 0) < 0 && errno == EINTR) {}
+}
+
 }  // namespace
 
 void trust_written_file(const std::string& path) {
@@ -231,33 +270,30 @@ void check_not_damaged(const std::vector<std::string>& paths) {
         timeouts.push_back(base_timeout_s + static_cast<double>(st.st_size) / double(1 << 20));
     }
     if (pending.empty()) return;
-    int report[2];
-    if (::pipe2(report, O_CLOEXEC) != 0) return;  // cannot guard: read as before
-    const pid_t child = ::fork();
-    if (child < 0) {
-        ::close(report[0]);
-        ::close(report[1]);
-        return;
+    // Children read contiguous shares of the files at once (one a core, at most two: a merge's
+    // parent has work of its own): a merge of thousands of parts forks twice, not per part.
+    const std::size_t children = std::min<std::size_t>({pending.size(), 2, std::max(1u, std::thread::hardware_concurrency())});
+    std::vector<Reader> readers;
+    for (std::size_t c = 0; c < children; ++c) {
+        const std::size_t begin = pending.size() * c / children, end = pending.size() * (c + 1) / children;
+        auto reader = start_reader(std::vector<std::string>(pending.begin() + begin, pending.begin() + end), begin);
+        if (!reader) break;  // cannot guard these: read as before
+        readers.push_back(*reader);
     }
-    if (child == 0) {
-        ::close(report[0]);
-        read_all_and_exit(pending, report[1]);
+    std::vector<std::thread> waiting;
+    for (auto& reader : readers) waiting.emplace_back([&reader, &timeouts] { wait_for(reader, timeouts); });
+    for (auto& thread : waiting) thread.join();
+    const Reader* first_damaged = nullptr;
+    for (const auto& reader : readers) {
+        for (std::size_t i = 0; i < reader.done; ++i) checked.insert(versions[reader.first + i]);
+        if (reader.verdict != Verdict::read && (!first_damaged || reader.first < first_damaged->first)) first_damaged = &reader;
     }
-    ::close(report[1]);
-    // One child reads them all in turn: a merge of thousands of parts forks once, not per part.
-    std::size_t done = 0;
-    Verdict verdict = Verdict::read;
-    while (done < pending.size() && (verdict = next_report(report[0], std::chrono::duration<double>(timeouts[done]))) == Verdict::read) {
-        checked.insert(versions[done++]);
-    }
-    ::close(report[0]);
-    if (verdict == Verdict::hung) ::kill(child, SIGKILL);
-    int status = 0;
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
-    if (done == pending.size()) return;
-    throw OutputError(pending[done] + ": the file is damaged: the HDF5 library " +
-                      (verdict == Verdict::hung ? "did not finish reading it in " + std::to_string(static_cast<long>(timeouts[done])) + " s"
-                                                : std::string("crashed reading it")) +
+    if (!first_damaged) return;
+    const std::size_t bad = first_damaged->first + first_damaged->done;
+    throw OutputError(pending[bad] + ": the file is damaged: the HDF5 library " +
+                      (first_damaged->verdict == Verdict::hung
+                           ? "did not finish reading it in " + std::to_string(static_cast<long>(timeouts[bad])) + " s"
+                           : std::string("crashed reading it")) +
                       " (restore it from a copy, or run the study again to rewrite it)");
 }
 

@@ -45,6 +45,18 @@ class DamagedResults(TempDirTest):
                 self.assertEqual(r.stderr, crashed(bad))
                 self.assertEqual(sorted(os.listdir(self.dir)), ["bad.h5", "good.h5"], "no output")
 
+    def test_the_first_damaged_part_in_order_is_named(self):
+        # the parts are read by two children at once (a contiguous half each): whichever crashes
+        # first, the error names the first damaged part of the command line
+        good = os.path.join(FUZZ, "seeds", "results", "oscillator-shard-1-of-2.h5")
+        parts = [self.copy(good, "a.h5"), self.copy(CRASH, "b.h5"), self.copy(CRASH, "c.h5"), self.copy(good, "d.h5")]
+        for order in (parts, [parts[0], parts[3], parts[2], parts[1]]):
+            with self.subTest(order=[os.path.basename(p) for p in order]):
+                r = run(["merge", self.path("m.h5")] + order, binary=TESTBIN)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertEqual(r.stderr, crashed(order[1] if order is parts else order[2]))
+                self.assertFalse(os.path.exists(self.path("m.h5")))
+
     def test_a_file_that_hangs_hdf5_is_reported_after_the_timeout(self):
         bad = self.copy(HANG, "hang.h5")
         r = run(["info", bad])
