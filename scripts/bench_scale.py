@@ -37,6 +37,7 @@ def parse_args(argv=None):
     p.add_argument("--shards", type=int, default=1000, help="shards of the big study")
     p.add_argument("--many-parts", type=int, default=0, help="also merge a --runs study cut into this many parts (e.g. 10000)")
     p.add_argument("--jobs", type=int, default=2, help="shard runs at a time")
+    p.add_argument("--reps", type=int, default=5, help="repetitions of the 10^4-run study's merge and info (median)")
     p.add_argument("--quick", action="store_true", help="10^5 runs in 100 shards (a smoke run, not the figures)")
     p.add_argument("--output", default=os.path.join(tempfile.gettempdir(), "sweep-bench-scale.md"))
     return p.parse_args(argv)
@@ -86,7 +87,14 @@ def run_shards(testbin, study, parts, shards, jobs):
     return time.monotonic() - start, max(r[1] for r in results), sum(r[2] for r in results)
 
 
-def scale_case(testbin, work, runs, shards, jobs, rows):
+def median_of(reps, argv):
+    """Median wall and CPU s, and the largest peak RSS, of `reps` runs of one command."""
+    results = [run_measured(argv) for _ in range(reps)]
+    middle = lambda values: sorted(values)[len(values) // 2]
+    return middle([r[0] for r in results]), max(r[1] for r in results), middle([r[2] for r in results])
+
+
+def scale_case(testbin, work, runs, shards, jobs, rows, reps=1):
     """Shards, merge, info of one study; the merged file's path."""
     label = f"10^{len(str(runs)) - 1} runs" if str(runs).strip("0") == "1" else f"{runs} runs"
     study = write_study(work / f"scale-{runs}.json", runs)
@@ -94,11 +102,12 @@ def scale_case(testbin, work, runs, shards, jobs, rows):
     wall, rss, cpu = run_shards(testbin, study, parts, shards, jobs)
     rows.append((f"`sweep run --shard K/{shards}` x {shards} ({jobs} at a time)", label, wall, cpu, rss, "largest shard's peak RSS"))
     merged = work / f"merged-{runs}-{shards}.h5"
-    wall, rss, cpu = run_measured([str(testbin), "merge", str(merged), str(parts), "--force", "-q"])
+    wall, rss, cpu = median_of(reps, [str(testbin), "merge", str(merged), str(parts), "--force", "-q"])
     size = merged.stat().st_size
-    rows.append((f"`sweep merge` of {shards} parts (a folder)", label, wall, cpu, rss, f"{size / runs:.1f} bytes per run"))
-    wall, rss, cpu = run_measured([str(testbin), "info", str(merged)])
-    rows.append(("`sweep info` of the merged file", label, wall, cpu, rss, ""))
+    rows.append((f"`sweep merge` of {shards} parts (a folder)", label, wall, cpu, rss,
+                 f"{size / runs:.1f} bytes per run; median of {reps}"))
+    wall, rss, cpu = median_of(reps, [str(testbin), "info", str(merged)])
+    rows.append(("`sweep info` of the merged file", label, wall, cpu, rss, f"median of {reps}"))
     shutil.rmtree(parts)
     return merged
 
@@ -151,7 +160,7 @@ def main(argv=None):
     head = machine_line()
     rows = []
     try:
-        scale_case(testbin, work, 10_000, 100 if args.quick else 1000, args.jobs, rows)
+        scale_case(testbin, work, 10_000, 100 if args.quick else 1000, args.jobs, rows, reps=args.reps)
         merged = scale_case(testbin, work, runs, shards, args.jobs, rows)
         if args.many_parts:
             scale_case(testbin, work, runs, args.many_parts, args.jobs, rows)
