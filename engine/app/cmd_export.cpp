@@ -61,7 +61,7 @@ std::uint64_t assemble_journal(const fs::path& folder, const fs::path& scratch, 
     const auto batches = batches_in(folder);
     const JournalSummary journal = read_journal(folder);
     const auto& m = journal.manifest;
-    Study study = batches.empty() ? parse_study(m.at("study").dump(2), folder / "journal.json") : study_from_results(batches.front());
+    Study study = batches.empty() ? parse_study(m.at("study").dump(2), folder / "journal.json", {.over_run_limit = true}) : study_from_results(batches.front());
     const auto model = resolve_model(study, registry);
     const RunPlan plan = validate_study(study, *model, {.force = true});
     const Selection selection{plan.run_count(), m.value("shard_index", 0ull), m.value("shard_count", 1ull)};

@@ -29,7 +29,7 @@ std::string cell(const json& value) {
 }
 
 void plan(const PlanArgs& args, Context& context) {
-    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside, .overrides = args.overrides});
+    const Study study = load_study(args.study, {.allow_ref_outside = args.allow_ref_outside, .overrides = args.overrides, .over_run_limit = args.force});
     const auto model = resolve_model(study, context.registry);
     std::vector<ValidationWarning> warnings;
     const RunPlan run_plan = validate_study(study, *model, {.force = args.force, .warnings = &warnings});

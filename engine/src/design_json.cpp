@@ -57,9 +57,14 @@ DesignSettings morris_settings(const InputView& spec, AxisDesign& design) {
 
 }  // namespace
 
-Axis parse_design_axis(const InputView& spec, AxisDesign::Method method, const std::string& axis_pointer) {
+Axis parse_design_axis(const InputView& spec, AxisDesign::Method method, const std::string& axis_pointer,
+                       const AxisSizeLimit& limit) {
     auto design = std::make_shared<AxisDesign>();
     const auto settings = method == AxisDesign::Method::saltelli ? saltelli_settings(spec, *design) : morris_settings(spec, *design);
+    const double per_block = static_cast<double>(method == AxisDesign::Method::morris ? design->dimensions() + 1
+                                                 : settings.second_order                ? 2 * design->dimensions() + 2
+                                                                                        : design->dimensions() + 2);
+    limit.check(spec, method == AxisDesign::Method::saltelli ? "n" : "trajectories", static_cast<double>(settings.blocks) * per_block);
     const auto unit = design_unit_values(settings, *design);
     Axis axis;
     axis.kind = method == AxisDesign::Method::saltelli ? Axis::Kind::saltelli : Axis::Kind::morris;

@@ -4,13 +4,16 @@
 
 #include <optional>
 
+#include "axis_json.hpp"
 #include "sweep/axes.hpp"
 #include "sweep/input.hpp"
 
 namespace sweep {
 
 // `spec` is the object under "saltelli" or "morris". Throws InputError naming the setting.
-Axis parse_design_axis(const InputView& spec, AxisDesign::Method method, const std::string& axis_pointer);
+// Refused before its values are laid out when its runs are more than `limit` allows.
+Axis parse_design_axis(const InputView& spec, AxisDesign::Method method, const std::string& axis_pointer,
+                       const AxisSizeLimit& limit);
 
 // The design of a study document's saltelli or morris axis, read without expanding its runs (for
 // `sweep analyze`); nullopt when the study has none. Throws InputError on a bad design.

@@ -18,7 +18,8 @@ Study study_from_results(const std::filesystem::path& results_file) {
         return strings.empty() ? std::string() : strings.front();
     };
     const std::string original = h5::read_attr_string(group.id(), "file");
-    Study study = parse_study(text("json"), original.empty() ? results_file : std::filesystem::path(original));
+    // (a study that ran with --force may have axes past its own limit)
+    Study study = parse_study(text("json"), original.empty() ? results_file : std::filesystem::path(original), {.over_run_limit = true});
     study.source_text = text("source");
     const auto sha = h5::read_attr_string(group.id(), "sha256");
     if (sha != study.sha256) throw OutputError(p + ": /study/json does not match its sha256 attribute (damaged file?)");

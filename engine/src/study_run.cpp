@@ -308,7 +308,7 @@ void run_and_assemble(const StudyRunRequest& request, const StudyRunHooks& hooks
 StudyRunOutcome run_study_file(const StudyRunRequest& request, const Registry& registry, const StudyRunHooks& hooks) {
     const auto started = Clock::now();
     StudyRunOutcome outcome;
-    Study study = load_study(request.study, {.allow_ref_outside = request.allow_ref_outside, .overrides = request.overrides});
+    Study study = load_study(request.study, {.allow_ref_outside = request.allow_ref_outside, .overrides = request.overrides, .over_run_limit = request.force});
     const auto model = resolve_model(study, registry);
     outcome.study_name = study.name;
     outcome.load_s = seconds_since(started);

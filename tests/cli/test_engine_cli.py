@@ -297,6 +297,29 @@ class GridStudy(TempDirTest):
         self.assertLess(big_rss_kib - small_rss_kib, 8 * 1024, "peak RSS difference in KiB")
         # (the planning time itself is a benchmark figure: scripts/bench, never a timed test)
 
+    def test_an_axis_past_the_run_limit_is_refused_before_it_is_laid_out(self):
+        # 10^8 design runs of 4 parameters would be 4 x 10^8 values (gigabytes) before the run limit
+        # spoke: the axis is refused when its count is read, within a plain process's memory
+        huge = self.write_study("huge.json", {"model": "oscillator", "axes": [{"saltelli": {
+            "n": 16_000_000, "params": {"mass_kg": [1, 2], "x0_m": [0.01, 0.02], "damping_ratio": [0, 0.5], "t_end_s": [0.1, 1]}}}]})
+        for command in (["plan", huge], ["run", huge, "-o", self.path("huge.h5"), "-q"]):
+            process = subprocess.Popen([TESTBIN] + command, stderr=subprocess.PIPE, text=True)
+            stderr = process.stderr.read()
+            _, status, usage = os.wait4(process.pid, 0)
+            self.assertEqual(os.waitstatus_to_exitcode(status), 2)
+            self.assertEqual(stderr, f"sweep: {huge}: /axes/0/saltelli/n: the axis has 96000000 values, more than the study's "
+                                     "limit of 10000000 runs (raise \"limits\": {\"max_runs\": N} or pass --force)\n")
+            self.assertLess(usage.ru_maxrss, 100 * 1024, "peak RSS in KiB")
+        self.assertFalse(os.path.exists(self.path("huge.h5")))
+        # --force lifts the study's own limit
+        small = self.write_study("small.json", {"model": "oscillator", "limits": {"max_runs": 3},
+                                                "axes": [{"param": "mass_kg", "linspace": {"start": 1, "stop": 2, "num": 4}}]})
+        run(["run", small, "-o", self.path("small.h5"), "-q"], check=2)
+        run(["run", small, "-o", self.path("small.h5"), "-q", "--force"], check=0)
+        with h5py.File(self.path("small.h5"), "r") as f:
+            masses = f["runs/mass_kg"][()]
+            self.assertEqual((len(masses), masses[0], masses[-1]), (4, 1.0, 2.0))
+
     def test_interrupt_keeps_the_journal_and_resume_completes(self):
         study = self.write_study("slow.json", {"model": "oscillator", "base": {"sleep_s": 0.1},
                                                "axes": [{"param": "x0_m", "linspace": {"start": 0.01, "stop": 0.1, "num": 20}}]})

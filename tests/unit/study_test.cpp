@@ -72,3 +72,36 @@ TEST(Study, ShaIsOfTheCanonicalDocument) {
     const auto c = sweep::parse_study(R"({"model": "m", "base": {"a": 1, "b": 3}})", "/tmp/c.json");
     EXPECT_NE(a.sha256, c.sha256);
 }
+
+// An axis is refused as soon as its count is known, before its values are laid out: a typo such as
+// "n": 100000000 must not take gigabytes before the run limit speaks. --force lifts the study's
+// limit (up to the cap of 1e8 values).
+TEST(Study, AxisPastTheRunLimitIsRefusedBeforeItsValuesExist) {
+    const std::string limit = R"("limits": {"max_runs": 5}, )";
+    EXPECT_EQ(error_of(R"({"model": "oscillator", )" + limit + R"("axes": [{"param": "x", "linspace": {"start": 1, "stop": 2, "num": 6}}]})"),
+              "/tmp/study.json: /axes/0/linspace/num: the axis has 6 values, more than the study's limit of 5 runs "
+              "(raise \"limits\": {\"max_runs\": N} or pass --force)");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", )" + limit + R"("axes": [{"param": "x", "range": {"start": 0, "stop": 1, "step": 0.1}}]})"),
+              "/tmp/study.json: /axes/0/range/step: the axis has 11 values, more than the study's limit of 5 runs "
+              "(raise \"limits\": {\"max_runs\": N} or pass --force)");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", )" + limit +
+                       R"("axes": [{"sample": {"method": "lhs", "n": 6, "params": {"x": [0, 1]}}}]})"),
+              "/tmp/study.json: /axes/0/sample/n: the axis has 6 values, more than the study's limit of 5 runs "
+              "(raise \"limits\": {\"max_runs\": N} or pass --force)");
+    // the default limit (10^7 runs): 2^22 blocks of 3 + 2 runs, refused without laying out 10^7 x 3 values
+    EXPECT_EQ(error_of(R"({"model": "oscillator", "axes": [{"saltelli": {"n": 4194304, "params": {"x": [0, 1], "y": [0, 1], "z": [0, 1]}}}]})"),
+              "/tmp/study.json: /axes/0/saltelli/n: the axis has 20971520 values, more than the study's limit of 10000000 runs "
+              "(raise \"limits\": {\"max_runs\": N} or pass --force)");
+    EXPECT_EQ(error_of(R"({"model": "oscillator", )" + limit +
+                       R"("axes": [{"morris": {"trajectories": 2, "params": {"x": [0, 1], "y": [0, 1], "z": [0, 1]}}}]})"),
+              "/tmp/study.json: /axes/0/morris/trajectories: the axis has 8 values, more than the study's limit of 5 runs "
+              "(raise \"limits\": {\"max_runs\": N} or pass --force)");
+    const auto forced = sweep::parse_study(R"({"model": "oscillator", )" + limit +
+                                               R"("axes": [{"param": "x", "linspace": {"start": 1, "stop": 2, "num": 6}}]})",
+                                           "/tmp/study.json", {.over_run_limit = true});
+    ASSERT_EQ(forced.axes.size(), 1u);
+    EXPECT_EQ(forced.axes[0].params[0].values.size(), 6u);
+    // within the limit: no change
+    EXPECT_EQ(error_of(R"({"model": "oscillator", )" + limit + R"("axes": [{"param": "x", "linspace": {"start": 1, "stop": 2, "num": 5}}]})"),
+              "no error");
+}

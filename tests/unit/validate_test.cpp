@@ -83,11 +83,13 @@ TEST(Validate, ChecksEachValueAgainstTheOtherAxesFirstValues) {
 
 TEST(Validate, RunLimitNeedsForce) {
     const auto model = sweep::models::make_oscillator_model();
+    // two axes each within the limit, their product (9 runs) past it
     const auto s = sweep::parse_study(R"({"model": "oscillator", "limits": {"max_runs": 5},
-                                          "axes": [{"param": "mass_kg", "linspace": {"start": 1, "stop": 2, "num": 6}}]})",
+                                          "axes": [{"param": "mass_kg", "linspace": {"start": 1, "stop": 2, "num": 3}},
+                                                   {"param": "x0_m", "values": [0.01, 0.02, 0.03]}]})",
                                       "s.json");
     EXPECT_THROW(sweep::validate_study(s, *model), sweep::FileInputError);
-    EXPECT_EQ(sweep::validate_study(s, *model, {.force = true}).run_count(), 6u);
+    EXPECT_EQ(sweep::validate_study(s, *model, {.force = true}).run_count(), 9u);
 }
 
 // Usual ranges: a value outside is accepted, with one warning per parameter naming the first value,

@@ -53,6 +53,8 @@ struct StudyOptions {
     // from elsewhere must not make sweep read arbitrary files.
     bool allow_ref_outside = false;
     StudyOverrides overrides;  // --set / --axis, applied once the $refs are inlined
+    // --force: an axis may lay out more values than the study's "max_runs" (up to 1e8).
+    bool over_run_limit = false;
 };
 
 // Reads and parses a study (JSON syntax, $ref, the study's own structure). Model-specific checks
