@@ -5,6 +5,7 @@
 
 #include "decimal_grid.hpp"
 #include "design_json.hpp"
+#include "sweep/distribution.hpp"
 #include "sweep/error.hpp"
 #include "sweep/sampling.hpp"
 
@@ -82,21 +83,15 @@ std::vector<AxisParam> sample_params(const InputView& spec, const AxisSizeLimit&
         spec.fail("params", "sobol samples at most " + std::to_string(sobol_max_dimensions) + " parameters (got " +
                                 std::to_string(params.json().size()) + "; use lhs for more)");
     }
-    std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
-    for (const auto& [name, unused] : params.json().items()) {
-        const auto lo_hi = params.numbers(name);
-        if (lo_hi.size() != 2 || !(lo_hi[0] < lo_hi[1])) {
-            params.fail(name, "expected [low, high] with low < high");
-        }
-        bounds.push_back({name, {lo_hi[0], lo_hi[1]}});
-    }
+    std::vector<std::pair<std::string, Distribution>> bounds;
+    for (const auto& [name, unused] : params.json().items()) bounds.push_back({name, read_distribution(params, name)});
     const auto unit = unit_samples(method, n, bounds.size(), seed);
     std::vector<AxisParam> out;
     for (std::size_t d = 0; d < bounds.size(); ++d) {
-        const auto [lo, hi] = bounds[d].second;
+        const auto& dist = bounds[d].second;
         std::vector<json> values;
         values.reserve(n);
-        for (double u : unit[d]) values.emplace_back(lo + u * (hi - lo));
+        for (double u : unit[d]) values.emplace_back(dist.quantile(u));
         out.push_back({ParamPath::parse(bounds[d].first, params.pointer_to(bounds[d].first)), std::move(values)});
     }
     return out;

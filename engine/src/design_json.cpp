@@ -10,7 +10,7 @@ namespace {
 constexpr double max_design_runs = 100'000'000;  // as for any axis
 constexpr double max_seed = 9007199254740992.0;  // 2^53: a JSON number reads back exactly
 
-// {"p": [low, high], ...} in the order written.
+// {"p": [low, high] or {"dist": ...}, ...} in the order written (sweep/distribution.hpp).
 void read_bounds(const InputView& spec, std::size_t max_params, const std::string& why, AxisDesign& design) {
     const auto params = spec.object("params");
     if (params.json().empty()) spec.fail("params", "expected at least one \"param\": [low, high] pair");
@@ -19,10 +19,8 @@ void read_bounds(const InputView& spec, std::size_t max_params, const std::strin
                                 std::to_string(params.json().size()) + ")");
     }
     for (const auto& [name, unused] : params.json().items()) {
-        const auto lo_hi = params.numbers(name);
-        if (lo_hi.size() != 2 || !(lo_hi[0] < lo_hi[1])) params.fail(name, "expected [low, high] with low < high");
         design.params.push_back(name);
-        design.bounds.push_back({lo_hi[0], lo_hi[1]});
+        design.distributions.push_back(read_distribution(params, name));
     }
 }
 
@@ -42,6 +40,14 @@ DesignSettings saltelli_settings(const InputView& spec, AxisDesign& design) {
 DesignSettings morris_settings(const InputView& spec, AxisDesign& design) {
     spec.only({"trajectories", "levels", "seed", "params"});
     read_bounds(spec, 255, "(a trajectory moves each once)", design);
+    const auto params = spec.object("params");
+    for (std::size_t d = 0; d < design.dimensions(); ++d) {
+        if (!design.distributions[d].bounded()) {
+            params.fail(design.params[d], "a morris design's levels include both ends of the unit interval, where " +
+                                              design.distributions[d].describe() +
+                                              " has no value (expected [low, high], uniform or truncnormal)");
+        }
+    }
     DesignSettings s;
     s.method = AxisDesign::Method::morris;
     s.levels = static_cast<unsigned>(spec.integer_or("levels", 4, Range{.min = 2, .max = 1000}));
@@ -71,10 +77,10 @@ Axis parse_design_axis(const InputView& spec, AxisDesign::Method method, const s
     axis.pointer = axis_pointer;
     const auto params = spec.object("params");
     for (std::size_t d = 0; d < design->dimensions(); ++d) {
-        const auto [lo, hi] = design->bounds[d];
+        const auto& dist = design->distributions[d];
         std::vector<json> values;
         values.reserve(unit[d].size());
-        for (double u : unit[d]) values.emplace_back(u >= 1.0 ? hi : lo + u * (hi - lo));
+        for (double u : unit[d]) values.emplace_back(dist.quantile(u));
         axis.params.push_back({ParamPath::parse(design->params[d], params.pointer_to(design->params[d])), std::move(values)});
     }
     axis.design = std::move(design);

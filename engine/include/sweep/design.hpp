@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "sweep/distribution.hpp"
+
 namespace sweep {
 
 struct AxisDesign {
@@ -27,7 +29,7 @@ struct AxisDesign {
 
     Method method = Method::saltelli;
     std::vector<std::string> params;            // input names, in name order (as the study JSON holds them)
-    std::vector<std::array<double, 2>> bounds;  // [low, high] per input
+    std::vector<Distribution> distributions;  // per input: the quantile function of its unit values
     std::size_t blocks = 0;                     // n (saltelli) or trajectories (morris)
     bool second_order = false;                  // saltelli: BA_i rows too
     unsigned levels = 0;                        // morris
