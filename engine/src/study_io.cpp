@@ -27,7 +27,8 @@ Study study_from_results(const std::filesystem::path& results_file) {
         study_file = std::filesystem::path(folder) / study_file.filename();
     else if (!original.empty())
         study_file = std::filesystem::current_path() / study_file.filename();
-    Study study = parse_study(text("json"), study_file);
+    // (a study that ran with --force may have axes past its own limit)
+    Study study = parse_study(text("json"), study_file, {.over_run_limit = true});
     study.source_text = text("source");
     const auto sha = h5::read_attr_string(group.id(), "sha256");
     if (sha != study.sha256) throw OutputError(p + ": /study/json does not match its sha256 attribute (damaged file?)");
