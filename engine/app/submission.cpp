@@ -8,6 +8,7 @@
 #include "batch_scripts.hpp"
 #include "shell_quote.hpp"
 #include "sweep/error.hpp"
+#include "sweep/id_ranges.hpp"
 
 namespace sweep::cli {
 namespace fs = std::filesystem;
@@ -75,21 +76,7 @@ std::vector<std::uint64_t> tasks_of(const Submission& submission, const std::vec
     return tasks;
 }
 
-std::string index_list(const std::vector<std::uint64_t>& sorted) {
-    std::string out;
-    for (std::size_t i = 0; i < sorted.size();) {
-        std::size_t j = i;
-        while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1) ++j;
-        if (!out.empty()) out += ',';
-        out += std::to_string(sorted[i]);
-        if (j > i) {
-            out += '-';
-            out += std::to_string(sorted[j]);
-        }
-        i = j + 1;
-    }
-    return out;
-}
+std::string index_list(const std::vector<std::uint64_t>& sorted) { return id_ranges(sorted, ","); }
 
 std::string resubmit_line(const Submission& submission, const std::vector<std::uint64_t>& tasks) {
     return "cd " + shell_quote(submission.scripts.string()) + " && sbatch --array=" + index_list(tasks) + " array.sbatch";

@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "assemble_parts.hpp"
+#include "sweep/id_ranges.hpp"
 
 namespace sweep::assembly {
 namespace fs = std::filesystem;
@@ -186,23 +187,7 @@ std::size_t element_size(h5::Type type) {
     }
 }
 
-std::string ranges_text(const std::vector<std::uint64_t>& ids, std::size_t limit) {
-    std::string out;
-    std::size_t shown = 0;
-    for (std::size_t i = 0; i < ids.size() && shown < limit; ++shown) {
-        std::size_t j = i;
-        while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
-        if (!out.empty()) out += ", ";
-        out += std::to_string(ids[i]);
-        if (j > i) {
-            out += '-';
-            out += std::to_string(ids[j]);
-        }
-        i = j + 1;
-    }
-    if (shown == limit && !ids.empty()) out += ", ...";
-    return out;
-}
+std::string ranges_text(const std::vector<std::uint64_t>& ids, std::size_t limit) { return id_ranges(ids, ", ", limit); }
 
 void scan_part(const fs::path& path, std::size_t k, const ScanContext& context, Scan& scan) {
     const std::string p = path.string();
