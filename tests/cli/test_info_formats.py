@@ -148,5 +148,23 @@ class ModelsPresence(unittest.TestCase):
         self.assertEqual((p["speed_mph"]["required"], p["time_limit_s"]["required"]), (True, False))
 
 
+    @unittest.skipUnless(has_model("obstacle") and has_model("train"), "built without the obstacle or train model")
+    def test_conditional_parts_of_a_vehicle_and_car_fields_from_a_type(self):
+        def parameters(model):
+            d = json.loads(run(["models", model, "--format", "json"], binary=SWEEP, check=0).stdout)
+            return {x["path"]: x for x in d["parameters"]}
+        p = parameters("obstacle")
+        self.assertEqual((p["vehicle.trailer"]["required"], p["vehicle.trailer"]["when_absent"]), (False, "no trailer"))
+        self.assertEqual((p["vehicle.trailer.tongue_weight_lb"]["required"], p["vehicle.trailer.tongue_weight_lb"]["required_with"]),
+                         (False, "vehicle.trailer"))
+        self.assertEqual(p["vehicle.spridlers"]["when_absent"], "a wheeled vehicle")
+        self.assertEqual(p["vehicle.supports[].bogie.width_in"]["required_with"], "vehicle.supports[].bogie")
+        self.assertEqual((p["vehicle.hitch_height_in"]["required"], p["obstacle.height_in"]["required"]), (True, True))
+        p = parameters("train")
+        self.assertEqual((p["consist[].weight_kips"]["required"], p["consist[].weight_kips"]["when_absent"]),
+                         (False, "the car type's value (required of a car without a type)"))
+        self.assertEqual((p["consist"]["required"], p["impact_speed_mph"]["required"]), (True, True))
+
+
 if __name__ == "__main__":
     unittest.main()

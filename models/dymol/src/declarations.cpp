@@ -121,7 +121,7 @@ void profile_parameters(std::vector<ParameterDecl>& p) {
                          "paths are taken from the study file's folder (profile.measured.base_dir, relative to it, when given)"));
     p.push_back(string("profile.measured.format").by_default("auto").one_of({"auto", "csv", "hdf5"}).doc("file format"));
     p.push_back(number("profile.measured.scale", "1").by_default(1.0).doc("multiplies the measured heights (XFAKE(8))"));
-    p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from (relative: to the study's folder)"));
+    p.push_back(string("profile.measured.base_dir").doc("directory a relative file name is taken from (relative: to the study's folder); absent: the study's folder"));
 }
 
 // Speed, time limit, output rate and the Newmark iteration controls.

@@ -27,7 +27,8 @@ const std::vector<ParameterDecl>& declared_parameters() {
             d.push_back(number("consist[]." + std::string(f.key), std::string(f.unit))
                             .by_default(f.fallback ? json(*f.fallback) : json(nullptr))
                             .within(f.range)
-                            .doc(std::string(f.fortran) + ": " + std::string(f.description)));
+                            .doc(std::string(f.fortran) + ": " + std::string(f.description) +
+                                 (f.fallback ? "" : "; absent: the car type's value (required of a car without a type)")));
         }
         d.push_back(number("impact_speed_mph", "mph").at_least(0)
                         .usually(0, 15, "the report validates impacts up to 10 mph and its example runs at 12 mph; a speed "
