@@ -1,12 +1,14 @@
 // The oscillator as a model plug-in: the same model as sweep's test model
 // (tests/support/oscillator_model.cpp), built out of tree. A plug-in is any sweep::Model with a
-// factory named in SWEEP_MODEL_PLUGIN (sweep/plugin.hpp); it sees only the model API headers.
+// factory named in SWEEP_MODEL_PLUGIN (sweep/plugin.hpp); it sees only the model API headers, and
+// reads its input through its own declarations (sweep/input_declarations.hpp), so each bound and
+// default is stated once.
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
 
-#include "sweep/input.hpp"
+#include "sweep/input_declarations.hpp"
 #include "sweep/plugin.hpp"
 #include "sweep/units.hpp"
 
@@ -24,22 +26,42 @@ struct Params {
     std::string label;
 };
 
+// Every input path with its type, unit, default and range: the one place a bound is stated.
+const std::vector<ParameterDecl>& declared_parameters() {
+    static const std::vector<ParameterDecl> decls = {
+        {"mass_kg", ValueType::number, "kg", 1.0, 0.0, std::nullopt, "mass", {}, true},
+        {"stiffness_n_per_m", ValueType::number, "N/m", 100.0, 0.0, std::nullopt, "spring stiffness", {}, true},
+        {"damping_ratio", ValueType::number, "1", 0.05, 0.0, 0.99, "fraction of critical damping"},
+        {"x0_m", ValueType::number, "m", 0.01, std::nullopt, std::nullopt, "initial displacement"},
+        {"t_end_s", ValueType::number, "s", 1.0, 0.0, std::nullopt, "end time", {}, true},
+        {"dt_s", ValueType::number, "s", 1e-3, 0.0, std::nullopt, "time step", {}, true},
+        {"modes", ValueType::integer, "1", 1, 1.0, 8.0, "how many harmonic frequencies to report"},
+        {"fail_above_stiffness", ValueType::number, "N/m", nullptr, std::nullopt, std::nullopt,
+         "the run throws when stiffness exceeds this (failure-capture tests); absent: never"},
+        {"sleep_s", ValueType::number, "s", 0.0, 0.0, std::nullopt, "busy time before the run (timeout tests)"},
+        {"label", ValueType::string, "", "a", std::nullopt, std::nullopt, "a free label", {"a", "b", "c"}},
+        {"options", ValueType::object, "", nullptr, std::nullopt, std::nullopt, "free-form options (ignored); absent: none"},
+    };
+    return decls;
+}
+
+// JSON -> Params through the declarations: each read takes its range and default from there, so
+// this function states only what the declarations cannot (dt_s below t_end_s).
 Params parse(const json& input) {
-    const InputView in(input, "");
-    in.only({"mass_kg", "stiffness_n_per_m", "damping_ratio", "x0_m", "t_end_s", "dt_s", "modes", "fail_above_stiffness",
-             "sleep_s", "label", "options"});
+    const InputView in = declarations_of<declared_parameters>().view(input);
+    in.only();
     Params p;
-    p.mass_kg = in.number_or("mass_kg", 1.0, {.min = 0.0, .min_exclusive = true});
-    p.stiffness_n_per_m = in.number_or("stiffness_n_per_m", 100.0, {.min = 0.0, .min_exclusive = true});
-    p.damping_ratio = in.number_or("damping_ratio", 0.05, {.min = 0.0, .max = 0.99});
-    p.x0_m = in.number_or("x0_m", 0.01);
-    p.t_end_s = in.number_or("t_end_s", 1.0, {.min = 0.0, .min_exclusive = true});
-    p.dt_s = in.number_or("dt_s", 1e-3, {.min = 0.0, .min_exclusive = true});
+    p.mass_kg = in.number("mass_kg");
+    p.stiffness_n_per_m = in.number("stiffness_n_per_m");
+    p.damping_ratio = in.number("damping_ratio");
+    p.x0_m = in.number("x0_m");
+    p.t_end_s = in.number("t_end_s");
+    p.dt_s = in.number("dt_s");
     if (p.dt_s >= p.t_end_s) in.fail("dt_s", "time step must be smaller than t_end_s (" + format_number(p.t_end_s) + " s)");
-    p.modes = in.integer_or("modes", 1, {.min = 1, .max = 8});
-    p.fail_above_stiffness = in.number_or("fail_above_stiffness", INFINITY);
-    p.sleep_s = in.number_or("sleep_s", 0.0, {.min = 0.0});
-    p.label = in.has("label") ? in.choice("label", {"a", "b", "c"}) : "a";
+    p.modes = in.integer("modes");
+    p.fail_above_stiffness = in.number_or("fail_above_stiffness", INFINITY);  // declared without a default: no limit
+    p.sleep_s = in.number("sleep_s");
+    p.label = in.choice("label");
     return p;
 }
 
@@ -58,23 +80,7 @@ public:
     std::string_view version() const override { return "1.0.0"; }
     std::string_view description() const override { return "damped linear oscillator with a closed form (a model plug-in)"; }
 
-    const std::vector<ParameterDecl>& parameters() const override {
-        static const std::vector<ParameterDecl> decls = {
-            {"mass_kg", ValueType::number, "kg", 1.0, 0.0, std::nullopt, "mass", {}, true},
-            {"stiffness_n_per_m", ValueType::number, "N/m", 100.0, 0.0, std::nullopt, "spring stiffness", {}, true},
-            {"damping_ratio", ValueType::number, "1", 0.05, 0.0, 0.99, "fraction of critical damping"},
-            {"x0_m", ValueType::number, "m", 0.01, std::nullopt, std::nullopt, "initial displacement"},
-            {"t_end_s", ValueType::number, "s", 1.0, 0.0, std::nullopt, "end time"},
-            {"dt_s", ValueType::number, "s", 1e-3, 0.0, std::nullopt, "time step"},
-            {"modes", ValueType::integer, "1", 1, 1.0, 8.0, "how many harmonic frequencies to report"},
-            {"fail_above_stiffness", ValueType::number, "N/m", nullptr, std::nullopt, std::nullopt,
-             "the run throws when stiffness exceeds this (failure-capture tests)"},
-            {"sleep_s", ValueType::number, "s", 0.0, 0.0, std::nullopt, "busy time before the run (timeout tests)"},
-            {"label", ValueType::string, "", "a", std::nullopt, std::nullopt, "a free label", {"a", "b", "c"}},
-            {"options", ValueType::object, "", nullptr, std::nullopt, std::nullopt, "free-form options (ignored)"},
-        };
-        return decls;
-    }
+    const std::vector<ParameterDecl>& parameters() const override { return declared_parameters(); }
     const std::vector<OutputDecl>& outputs() const override {
         static const std::vector<OutputDecl> decls = {
             {"peak_displacement_m", "m", "largest |x| after t = 0", false, "peak"},
