@@ -10,7 +10,10 @@ std::string id_ranges(const std::vector<std::uint64_t>& sorted, std::string_view
         while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1) ++j;
         if (!out.empty()) out += separator;
         out += std::to_string(sorted[i]);
-        if (j > i) out += "-" + std::to_string(sorted[j]);
+        if (j > i) {
+            out += '-';  // (not "-" + to_string: GCC 12 warns of a false -Wrestrict there)
+            out += std::to_string(sorted[j]);
+        }
         i = j + 1;
     }
     if (i < sorted.size()) out += std::string(separator) + "...";
