@@ -139,7 +139,7 @@ class ModelsPresence(unittest.TestCase):
         self.assertIn("\n  crossing  object  []  optional (absent: none): ", text)
         self.assertIn("\n  bumps.start_in  number  [in]  required with bumps  > 0: ", text)
         self.assertIn("\n  bumps.spacing_in  number  [in]  optional (absent: width_in)  >= 0: ", text)
-        self.assertIn("\n  solver  object  []  optional (absent: every member's default): ", text)
+        self.assertIn("\n  solver  object  []  default {}: Newmark iteration controls\n", text)  # a declared default {}
         d = json.loads(run(["models", "dymol", "--format", "json"], binary=SWEEP, check=0).stdout)
         p = {x["path"]: x for x in d["parameters"]}
         self.assertEqual((p["vehicle"]["required"], p["vehicle"]["required_with"]), (True, None))

@@ -175,7 +175,7 @@ class Slurm(unittest.TestCase):
                     self.assertEqual(a[column], b[column], column)
                 with open(out + ".slurm/merge.log", newline="") as f:
                     self.assertEqual(f.read(), f"sweep: merged {tasks} parts into {out}: 72 runs\n")
-                scripts = ["array.sbatch", "merge.sbatch", "parts.list", "merge.log"] + [f"task-{k}.log" for k in range(tasks)]
+                scripts = ["array.sbatch", "merge.sbatch", "parts.list", "submit.json", "merge.log"] + [f"task-{k}.log" for k in range(tasks)]
                 scripts += [f"part-{k}-of-{tasks}.h5" for k in range(tasks)]
                 for path in [out, out + ".slurm"] + [os.path.join(out + ".slurm", n) for n in scripts]:
                     expected[os.fsencode(os.path.relpath(path, work))] = None
