@@ -50,7 +50,9 @@ void read_like_the_commands(const std::string& path) {
             static_cast<void>(read_table(path));
         } catch (const std::exception&) {}
     }
-    try { static_cast<void>(study_from_results(path)); } catch (const std::exception&) {}
+    // study_from_results's HDF5 reads, not its parse: JSON is not HDF5's to crash on, and a design
+    // axis's values (laid out by the parse) grow with the runs
+    try { static_cast<void>(read_stored_study(path)); } catch (const std::exception&) {}
 }
 [[maybe_unused]] const bool readers_registered = [] {
     h5::set_damage_check_readers(read_like_the_commands);
