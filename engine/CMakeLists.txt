@@ -34,7 +34,7 @@ add_custom_target(sweep_build_info
 
 # sweep_engine: studies, plans, validation, the runner and the results files. Knows no model.
 add_library(sweep_engine STATIC
-  src/json_path.cpp src/axes.cpp src/study_json.cpp src/axis_json.cpp src/distribution.cpp src/id_ranges.cpp src/json_limits.cpp src/hash.cpp src/validate.cpp
+  src/json_path.cpp src/axes.cpp src/study_json.cpp src/axis_json.cpp src/distribution.cpp src/id_ranges.cpp src/file_params.cpp src/json_limits.cpp src/hash.cpp src/validate.cpp
   src/h5.cpp src/h5_attributes.cpp src/h5_vet.cpp src/chunk_compressor.cpp src/columns.cpp src/layout.cpp src/part_writer.cpp src/assemble.cpp src/assemble_scan.cpp src/spool.cpp src/size_estimate.cpp src/journal.cpp src/h5_reader.cpp
   src/csv_export.cpp src/column_order.cpp src/row_filter.cpp src/decimal_grid.cpp
   src/study_io.cpp src/sampling.cpp src/design.cpp src/design_json.cpp src/sobol_indices.cpp src/morris_effects.cpp

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "file_params.hpp"
 #include "h5.hpp"
 #include "sweep/error.hpp"
 #include "sweep/hash.hpp"
@@ -14,41 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A declared input-file parameter: its pattern split into keys and "[]" (any element).
-struct FileParam {
-    std::vector<std::string> tokens;
-    std::string pattern, base_dir_pattern, base_dir_key;
-};
-
-std::vector<std::string> split_pattern(const std::string& pattern) {
-    std::vector<std::string> tokens;
-    std::string key;
-    for (std::size_t i = 0; i < pattern.size(); ++i) {
-        if (pattern[i] == '.' || pattern.compare(i, 2, "[]") == 0) {
-            if (!key.empty()) tokens.push_back(key);
-            key.clear();
-            if (pattern[i] == '[') tokens.emplace_back("[]"), ++i;
-        } else {
-            key += pattern[i];
-        }
-    }
-    if (!key.empty()) tokens.push_back(key);
-    return tokens;
-}
-
-std::vector<FileParam> file_params(const Model& model) {
-    std::vector<FileParam> out;
-    for (const auto& decl : model.parameters()) {
-        if (!decl.is_file) continue;
-        FileParam p{split_pattern(decl.path), decl.path, "", decl.file_base_dir};
-        if (!p.base_dir_key.empty()) {
-            const auto dot = decl.path.rfind('.');
-            p.base_dir_pattern = (dot == std::string::npos ? "" : decl.path.substr(0, dot + 1)) + p.base_dir_key;
-        }
-        out.push_back(std::move(p));
-    }
-    return out;
-}
+using file_params::FileParam;
 
 // Whether `inner` is `outer` or below it ("profile" holds "profile.measured.file").
 bool covers(const std::string& outer, const std::string& inner) {
@@ -69,29 +36,20 @@ bool moves_files(const Axis& axis, const std::vector<FileParam>& params) {
     return false;
 }
 
-void collect(const json& node, const FileParam& p, std::size_t i, std::set<std::string>& out) {
-    const std::string& token = p.tokens[i];
-    if (token == "[]") {
-        if (!node.is_array()) return;
-        for (const auto& element : node) collect(element, p, i + 1, out);
-        return;
-    }
-    if (!node.is_object()) return;
-    const auto it = node.find(token);
-    if (it == node.end()) return;
-    if (i + 1 < p.tokens.size()) return collect(*it, p, i + 1, out);
-    if (!it->is_string()) return;
-    fs::path file = it->get<std::string>();
-    const auto base = p.base_dir_key.empty() ? node.end() : node.find(p.base_dir_key);
-    if (file.is_relative() && base != node.end() && base->is_string()) file = fs::path(base->get<std::string>()) / file;
-    out.insert(file.string());
+void collect(const json& input, const FileParam& p, std::set<std::string>& out) {
+    file_params::walk(input, p, 0, "", [&](const json& node, const std::string&) {
+        fs::path file = node.at(p.tokens.back()).get<std::string>();
+        const auto base = p.base_dir_key.empty() ? node.end() : node.find(p.base_dir_key);
+        if (file.is_relative() && base != node.end() && base->is_string()) file = fs::path(base->get<std::string>()) / file;
+        out.insert(file.string());
+    });
 }
 
 // Every file path the runs read: the inputs of every combination of the axes that move files
 // (the others at their first value).
 std::set<std::string> files_read(const Model& model, const RunPlan& plan) {
     std::set<std::string> paths;
-    const auto params = file_params(model);
+    const auto params = file_params::of(model);
     if (params.empty() || plan.run_count() == 0) return paths;
     const auto& axes = plan.axes();
     std::vector<std::uint64_t> stride(axes.size(), 1);
@@ -111,7 +69,7 @@ std::set<std::string> files_read(const Model& model, const RunPlan& plan) {
             rest /= axes[*a].size();
         }
         plan.fill_input(run_id, work);
-        for (const auto& p : params) collect(work, p, 0, paths);
+        for (const auto& p : params) collect(work, p, paths);
     }
     return paths;
 }
@@ -137,13 +95,13 @@ struct RunFileFinder::Params {
     std::vector<FileParam> list;
 };
 
-RunFileFinder::RunFileFinder(const Model& model) : params_(std::make_unique<Params>(Params{file_params(model)})) {}
+RunFileFinder::RunFileFinder(const Model& model) : params_(std::make_unique<Params>(Params{file_params::of(model)})) {}
 RunFileFinder::~RunFileFinder() = default;
 bool RunFileFinder::any() const noexcept { return !params_->list.empty(); }
 
 std::vector<std::string> RunFileFinder::files(const json& input) const {
     std::set<std::string> paths;
-    for (const auto& p : params_->list) collect(input, p, 0, paths);
+    for (const auto& p : params_->list) collect(input, p, paths);
     return {paths.begin(), paths.end()};
 }
 
