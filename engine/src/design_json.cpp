@@ -67,10 +67,10 @@ Axis parse_design_axis(const InputView& spec, AxisDesign::Method method, const s
                        const AxisSizeLimit& limit) {
     auto design = std::make_shared<AxisDesign>();
     const auto settings = method == AxisDesign::Method::saltelli ? saltelli_settings(spec, *design) : morris_settings(spec, *design);
-    const double per_block = static_cast<double>(method == AxisDesign::Method::morris ? design->dimensions() + 1
-                                                 : settings.second_order                ? 2 * design->dimensions() + 2
-                                                                                        : design->dimensions() + 2);
-    limit.check(spec, method == AxisDesign::Method::saltelli ? "n" : "trajectories", static_cast<double>(settings.blocks) * per_block);
+    design->method = method;
+    design->second_order = settings.second_order;  // (runs_per_block reads both)
+    limit.check(spec, method == AxisDesign::Method::saltelli ? "n" : "trajectories",
+                static_cast<double>(settings.blocks) * static_cast<double>(design->runs_per_block()));
     const auto unit = design_unit_values(settings, *design);
     Axis axis;
     axis.kind = method == AxisDesign::Method::saltelli ? Axis::Kind::saltelli : Axis::Kind::morris;

@@ -33,8 +33,6 @@ double truncated_standard(double alpha, double beta, double u) {
     return std::fmin(std::fmax(x, alpha), beta);
 }
 
-std::string text(double v) { return format_number(v); }
-
 }  // namespace
 
 double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
@@ -78,10 +76,10 @@ double Distribution::quantile(double u) const {
 
 std::string Distribution::describe() const {
     switch (kind) {
-    case Kind::uniform: return "uniform(" + text(low) + ", " + text(high) + ")";
-    case Kind::normal: return "normal(mean " + text(mean) + ", sd " + text(sd) + ")";
-    case Kind::lognormal: return "lognormal(mu " + text(mean) + ", sigma " + text(sd) + ")";
-    case Kind::truncnormal: return "truncnormal(mean " + text(mean) + ", sd " + text(sd) + ", [" + text(low) + ", " + text(high) + "])";
+    case Kind::uniform: return "uniform(" + format_number(low) + ", " + format_number(high) + ")";
+    case Kind::normal: return "normal(mean " + format_number(mean) + ", sd " + format_number(sd) + ")";
+    case Kind::lognormal: return "lognormal(mu " + format_number(mean) + ", sigma " + format_number(sd) + ")";
+    case Kind::truncnormal: return "truncnormal(mean " + format_number(mean) + ", sd " + format_number(sd) + ", [" + format_number(low) + ", " + format_number(high) + "])";
     }
     return "";
 }
@@ -119,7 +117,7 @@ Distribution read_distribution(const InputView& params, const std::string& name)
             dist.high = spec.number("high");
         }
     }
-    if (dist.bounded() && !(dist.low < dist.high)) spec.fail("high", "expected high > low (" + text(dist.low) + ")");
+    if (dist.bounded() && !(dist.low < dist.high)) spec.fail("high", "expected high > low (" + format_number(dist.low) + ")");
     return dist;
 }
 
